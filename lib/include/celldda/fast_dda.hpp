@@ -1,0 +1,59 @@
+// Fast mode: the exact set-up (start and end cells, crossing counts) with each crossing time
+// recomputed from its boundary by the inverse direction, and no exact fallback.
+//
+// What it trades, and by how much:
+//  - times: t = fl(fl(B - o) * fl(1 / d)), three roundings in double (relative error below
+//    3.01 * 2^-53, so at most 2 ulps in double and, after the final rounding, at most 1 ulp in
+//    float), clamped into [t0, t1]. The error does not grow with the number of steps: no
+//    accumulation of tMax += tDelta.
+//  - order: crossings of different axes closer in time than those errors may come out in the
+//    wrong order, listing a neighbour cell the exact list does not have (or missing one);
+//    exact ties on rounded times that differ lose their zero-length entry or diagonal jump,
+//    and near-ties whose rounded times coincide gain one.
+//  - never: a wrong start or end cell, a wrong number of steps per axis, a hang.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "celldda/run_length_dda.hpp"
+
+namespace celldda {
+
+/// The fast Crossings policy for RunLengthDDA.
+template <class T>
+class FastCrossings {
+ public:
+  explicit FastCrossings(const Ray<T>& ray) : t0_(ray.t0), t1_(ray.t1) {
+    for (int a = 0; a < 3; ++a) {
+      origin_[a] = ray.origin[a];
+      direction_[a] = ray.direction[a];
+      inverse_[a] = 1.0 / direction_[a];
+    }
+  }
+
+  T time_of(int a, double boundary) {
+    const double distance = boundary - origin_[a];
+    // 1 / d overflows for |d| < 2^-1024 (then divide); 0 * inf never arises: an axis with
+    // d == 0 has no crossings and is never asked.
+    const double t = std::isfinite(inverse_[a]) ? distance * inverse_[a] : distance / direction_[a];
+    return std::clamp(static_cast<T>(t), t0_, t1_);
+  }
+
+  /// Equal rounded times are taken as a tie.
+  unsigned earliest(unsigned axes) const { return axes; }
+
+ private:
+  std::array<double, 3> origin_{};
+  std::array<double, 3> direction_{};
+  std::array<double, 3> inverse_{};
+  T t0_;
+  T t1_;
+};
+
+/// The fast traversal iterator, set up like ExactDDA.
+template <class T>
+using FastDDA = RunLengthDDA<T, FastCrossings<T>>;
+
+}  // namespace celldda

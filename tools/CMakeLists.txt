@@ -1,0 +1,7 @@
+add_executable(celldda_tool main.cpp trace_command.cpp line_reader.cpp)
+set_target_properties(celldda_tool PROPERTIES OUTPUT_NAME celldda)
+target_link_libraries(celldda_tool PRIVATE celldda::celldda celldda_project_options)
+if(CELLDDA_INSTALL)
+  install(TARGETS celldda_tool RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+target_compile_definitions(celldda_tool PRIVATE CELLDDA_VERSION="${PROJECT_VERSION}")

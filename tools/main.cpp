@@ -1,0 +1,40 @@
+// celldda: the command-line tool. Subcommands: trace.
+#include <cstdio>
+#include <cstring>
+
+#include "trace_command.hpp"
+
+namespace {
+
+const char* const usage =
+    "usage: celldda <command> [options]\n"
+    "\n"
+    "Exact cell-aware ray traversal of VDB grids.\n"
+    "\n"
+    "commands:\n"
+    "  trace    trace rays given as text and print their cell lists (contract section 5);\n"
+    "           'celldda trace --help' lists its options\n"
+    "\n"
+    "  -h, --help     this text\n"
+    "  --version      the version\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fputs(usage, stderr);
+    return 2;
+  }
+  const char* command = argv[1];
+  if (std::strcmp(command, "-h") == 0 || std::strcmp(command, "--help") == 0) {
+    std::fputs(usage, stdout);
+    return 0;
+  }
+  if (std::strcmp(command, "--version") == 0) {
+    std::puts("celldda " CELLDDA_VERSION);
+    return 0;
+  }
+  if (std::strcmp(command, "trace") == 0) return celldda::tool::run_trace(argc - 2, argv + 2);
+  std::fprintf(stderr, "celldda: unknown command '%s'\n%s", command, usage);
+  return 2;
+}

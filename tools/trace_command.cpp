@@ -1,0 +1,177 @@
+#include "trace_command.hpp"
+
+#include <cerrno>
+#include <cstdint>
+#include <memory>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "celldda/trace.hpp"
+#include "celldda/trace_text.hpp"
+#include "line_reader.hpp"
+
+namespace celldda::tool {
+
+const char* const trace_usage =
+    "usage: celldda trace [options] [file...]\n"
+    "\n"
+    "Traces rays, one a line (ox oy oz dx dy dz t0 t1, any strtod syntax; blank and '#'\n"
+    "lines skipped), from the files or standard input ('-' or no file), and prints for\n"
+    "ray n either 'ray n m' and its m entries 'i j k t_enter t_exit' (times in %a),\n"
+    "'ray n m truncated' when cut at the cap, or 'error n <reason>'.\n"
+    "Exit status: 0 all rays traced whole, 1 any ray rejected, cut or unreadable,\n"
+    "2 bad arguments.\n"
+    "\n"
+    "options:\n"
+    "  --convention cell|node   cell: index i spans [i-1/2, i+1/2) (PointIndexGrid);\n"
+    "                           node: [i, i+1) (math::DDA, HDDA). Default cell.\n"
+    "  --precision double|float the ray's precision; float reads each number as the\n"
+    "                           nearest float. Default double.\n"
+    "  --mode exact|seed|fast   exact: the contract's list, correctly rounded times;\n"
+    "                           seed: OpenVDB's math::DDA on the origin + 1/2 (baseline);\n"
+    "                           fast: exact ends, times from 1/d, no exact fallback.\n"
+    "                           Default exact.\n"
+    "  --level L                block level, edge 2^L voxels, 0..31; i j k is then the\n"
+    "                           block origin. Default 0.\n"
+    "  --max-cells N            cap on the entries printed per ray, N >= 1. Default 1000000.\n"
+    "  -h, --help               this text.\n";
+
+namespace {
+
+struct TraceOptions {
+  Grid grid;
+  text::Precision precision = text::Precision::float64;
+  Mode mode = Mode::exact;
+  std::uint64_t max_cells = 1000000;
+  std::vector<std::string> inputs;
+};
+
+int bad_arguments(const char* message, const char* value) {
+  std::fprintf(stderr, "celldda trace: %s%s\ntry 'celldda trace --help'\n", message, value);
+  return 2;
+}
+
+bool parse_unsigned(const char* text, std::uint64_t low, std::uint64_t high, std::uint64_t& out) {
+  if (*text < '0' || *text > '9') return false;
+  char* end = nullptr;
+  errno = 0;
+  const unsigned long long value = std::strtoull(text, &end, 10);
+  if (errno != 0 || *end != '\0' || value < low || value > high) return false;
+  out = value;
+  return true;
+}
+
+// Fills `options`; returns -1 to go on, or the exit status to stop with.
+int parse_arguments(int argc, char** argv, TraceOptions& options) {
+  bool only_files = false;
+  for (int i = 0; i < argc; ++i) {
+    std::string arg = argv[i];
+    if (only_files || arg == "-" || arg.rfind("-", 0) != 0) {
+      options.inputs.push_back(arg);
+      continue;
+    }
+    if (arg == "--") {
+      only_files = true;
+      continue;
+    }
+    if (arg == "-h" || arg == "--help") {
+      std::fputs(trace_usage, stdout);
+      return 0;
+    }
+    std::string value;
+    const std::size_t equals = arg.find('=');
+    if (equals != std::string::npos) {
+      value = arg.substr(equals + 1);
+      arg.resize(equals);
+    } else if (arg == "--convention" || arg == "--precision" || arg == "--mode" ||
+               arg == "--level" || arg == "--max-cells") {
+      if (i + 1 == argc) return bad_arguments("missing value for ", arg.c_str());
+      value = argv[++i];
+    } else {
+      return bad_arguments("unknown option ", arg.c_str());
+    }
+    if (arg == "--convention") {
+      if (value == "cell") options.grid.convention = Convention::cell;
+      else if (value == "node") options.grid.convention = Convention::node;
+      else return bad_arguments("--convention takes cell or node, not ", value.c_str());
+    } else if (arg == "--precision") {
+      if (value == "double") options.precision = text::Precision::float64;
+      else if (value == "float") options.precision = text::Precision::float32;
+      else return bad_arguments("--precision takes double or float, not ", value.c_str());
+    } else if (arg == "--mode") {
+      if (!parse_mode(value.c_str(), options.mode))
+        return bad_arguments("--mode takes exact, seed or fast, not ", value.c_str());
+    } else if (arg == "--level") {
+      std::uint64_t level = 0;
+      if (!parse_unsigned(value.c_str(), 0, max_level, level))
+        return bad_arguments("--level takes an integer from 0 to 31, not ", value.c_str());
+      options.grid.level = static_cast<unsigned>(level);
+    } else if (arg == "--max-cells") {
+      if (!parse_unsigned(value.c_str(), 1, UINT64_MAX, options.max_cells))
+        return bad_arguments("--max-cells takes a positive integer, not ", value.c_str());
+    } else {
+      return bad_arguments("unknown option ", arg.c_str());
+    }
+  }
+  if (options.inputs.empty()) options.inputs.push_back("-");
+  return -1;
+}
+
+// Prints one ray's answer; true when it was traced whole. The header carries the entry count,
+// so a first pass counts and a second prints: a long ray streams instead of being stored.
+template <class T>
+bool trace_ray(const TraceOptions& options, std::uint64_t n, const Ray<T>& ray) {
+  const TraceResult counted = trace(ray, options.grid, options.mode, options.max_cells,
+                                    [](const Entry<T>&) {});
+  if (counted.error != RayError::none) {
+    text::print_error(stdout, n, describe(counted.error));
+    return false;
+  }
+  text::print_header(stdout, n, counted.entries, counted.truncated);
+  trace(ray, options.grid, options.mode, options.max_cells, [](const Entry<T>& e) {
+    text::print_entry(stdout, e.ijk, e.t_enter, e.t_exit);
+  });
+  return !counted.truncated;
+}
+
+}  // namespace
+
+int run_trace(int argc, char** argv) {
+  TraceOptions options;
+  const int stop = parse_arguments(argc, argv, options);
+  if (stop >= 0) return stop;
+  // Every input is opened before the first ray is read, so a bad path loses no output.
+  std::vector<std::unique_ptr<LineReader>> readers;
+  for (const std::string& path : options.inputs) {
+    readers.push_back(std::make_unique<LineReader>(path));
+    if (!readers.back()->ok()) return bad_arguments("cannot open ", path.c_str());
+  }
+  static char output_buffer[1 << 16];
+  std::setvbuf(stdout, output_buffer, _IOFBF, sizeof output_buffer);
+  bool all_whole = true;
+  std::uint64_t n = 0;
+  std::string line;
+  std::array<double, 8> values{};
+  for (auto& reader : readers) {
+    while (reader->next(line)) {
+      const text::LineKind kind = text::parse_line(line.c_str(), options.precision, values);
+      if (kind == text::LineKind::skip) continue;
+      if (kind == text::LineKind::unreadable) {
+        text::print_error(stdout, n, text::unreadable_reason);
+        all_whole = false;
+      } else if (options.precision == text::Precision::float32) {
+        all_whole = trace_ray(options, n, text::to_ray<float>(values)) && all_whole;
+      } else {
+        all_whole = trace_ray(options, n, text::to_ray<double>(values)) && all_whole;
+      }
+      ++n;
+    }
+  }
+  std::fflush(stdout);
+  return all_whole ? 0 : 1;
+}
+
+}  // namespace celldda::tool
