@@ -1,2 +1,20 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+
+# One executable for the library's unit tests: each file tests one idea.
+add_executable(celldda_tests
+  contract_examples_test.cpp
+  exact_accumulator_test.cpp
+  hand_worked_test.cpp
+  invariance_test.cpp
+  rejection_test.cpp
+  rounded_quotient_test.cpp)
+target_link_libraries(celldda_tests PRIVATE celldda::celldda celldda_project_options GTest::gtest_main)
+target_include_directories(celldda_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(celldda_tests PRIVATE
+  CELLDDA_CONTRACT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/contract")
+gtest_discover_tests(celldda_tests)
+if(CELLDDA_BUILD_TOOLS)
+  add_subdirectory(tool)
+endif()
+add_subdirectory(package)

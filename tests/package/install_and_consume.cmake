@@ -1,0 +1,16 @@
+# SOURCE: celldda's tree; WORK: a scratch folder; CONSUMER: the outside project.
+file(REMOVE_RECURSE ${WORK})
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE out)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "failed (${status}): ${ARGN}\n${out}")
+  endif()
+endfunction()
+run(${CMAKE_COMMAND} -S ${SOURCE} -B ${WORK}/celldda -G ${GENERATOR} -DCMAKE_BUILD_TYPE=Release
+    -DCMAKE_INSTALL_PREFIX=${WORK}/prefix -DCELLDDA_BUILD_TOOLS=OFF -DCELLDDA_BUILD_TESTS=OFF
+    -DCELLDDA_BUILD_ORACLE=OFF -DCELLDDA_BUILD_PROPS=OFF)
+run(${CMAKE_COMMAND} --build ${WORK}/celldda --target install)
+run(${CMAKE_COMMAND} -S ${CONSUMER} -B ${WORK}/consumer -G ${GENERATOR} -DCMAKE_BUILD_TYPE=Release
+    -DCMAKE_PREFIX_PATH=${WORK}/prefix)
+run(${CMAKE_COMMAND} --build ${WORK}/consumer)
+run(${WORK}/consumer/consumer)

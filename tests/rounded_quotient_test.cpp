@@ -1,0 +1,110 @@
+// Correctly rounded crossing times: hand-picked midpoints and near-midpoints that only an
+// exact decision gets right, then the fast paths checked against the exact midpoint search on
+// seeded random quotients, with the proof that the fast paths serve almost every case and
+// that the fallback ran. A failure prints FAIL with every input and both answers in %a.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "celldda/exact/rounded_quotient.hpp"
+
+namespace celldda::exact {
+namespace {
+
+template <class T>
+T rounded(double hi, double lo, double d) {
+  PathCounts counts;
+  return round_quotient<T>({hi, lo}, d, counts);
+}
+
+TEST(RoundedQuotient, DoubleMidpointsTieToEven) {
+  // 1 + 2^-53 is the midpoint of 1 and 1 + 2^-52: ties go to the even 1.
+  EXPECT_EQ(rounded<double>(1, 0x1p-53, 1), 1.0);
+  // A hair above the midpoint goes up, a hair below stays.
+  EXPECT_EQ(rounded<double>(1 + 0x1p-52, -0x1p-53, 1), 1.0);
+  EXPECT_EQ(rounded<double>(1, 0x1p-53, 1 - 0x1p-53), 1 + 0x1p-52);
+  // 1 + 3 * 2^-53: midpoint of 1 + 2^-52 (odd) and 1 + 2^-51 (even): up to the even one.
+  EXPECT_EQ(rounded<double>(1 + 0x1p-51, -0x1p-53, 1), 1 + 0x1p-51);
+  // Below a power of two the gap halves: 2 - 2^-53 is the midpoint of 2 - 2^-52 and 2.
+  EXPECT_EQ(rounded<double>(2, -0x1p-53, 1), 2.0);
+  EXPECT_EQ(rounded<double>(-2, 0x1p-53, 1), -2.0);
+  EXPECT_EQ(rounded<double>(2, -0x1p-53, -1), -2.0);
+}
+
+TEST(RoundedQuotient, FloatAvoidsDoubleRounding) {
+  // 1 + 2^-24 is a float midpoint: ties to the even 1.
+  EXPECT_EQ(rounded<float>(1 + 0x1p-24, 0, 1), 1.0f);
+  // Just above it the double quotient still rounds to the midpoint; float must go up.
+  EXPECT_EQ(rounded<float>(1 + 0x1p-24, 0x1p-80, 1), 1 + 0x1p-23f);
+  EXPECT_EQ(rounded<float>(1 + 0x1p-24, -0x1p-80, 1), 1.0f);
+  // A division whose exact quotient lands on a float midpoint.
+  const double n = 3 * (1 + 0x1p-24);
+  EXPECT_EQ(rounded<float>(n, 0, 3), 1.0f);
+  // Float subnormal results.
+  EXPECT_EQ(rounded<float>(0x1p-150, 0, 1), 0.0f);              // midpoint of 0 and 2^-149
+  EXPECT_EQ(rounded<float>(0x1p-150, 0x1p-203, 1), 0x1p-149f);
+  EXPECT_EQ(rounded<float>(0x1.8p-149, 0, 1), 0x1p-148f);       // tie between odd and even
+}
+
+TEST(RoundedQuotient, DoubleSubnormalAndHugeQuotients) {
+  EXPECT_EQ(rounded<double>(0x1p-1000, 0x1p-1060, 0x1p80), 0.0);   // below half of 2^-1074
+  EXPECT_EQ(rounded<double>(0x1p-74, 0, 0x1p1000), 0x1p-1074);
+  EXPECT_EQ(rounded<double>(0x1p-75, 0x1p-130, 0x1p1000), 0x1p-1074);  // just above half
+  EXPECT_EQ(rounded<double>(0x1p-75, 0, 0x1p1000), 0.0);               // half: even is 0
+  EXPECT_EQ(rounded<double>(0x1p1000, 0x1p940, 0x1p-20), 0x1p1020);
+}
+
+template <class T>
+void compare_paths_on_random_quotients(unsigned seed, double fast_share_at_least) {
+  std::printf("seed %u\n", seed);
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  std::uniform_int_distribution<int> magnitude(-30, 30);
+  PathCounts counts;
+  const int trials = 200000;
+  for (int i = 0; i < trials; ++i) {
+    // Numerators as the traversal makes them: a half-integer boundary minus an origin.
+    const double boundary = std::ldexp(std::round(unit(random) * 4096), -1);
+    double origin = std::ldexp(unit(random), magnitude(random) / 3);
+    double d = std::ldexp(unit(random), magnitude(random));
+    if (std::is_same_v<T, float>) {
+      origin = static_cast<float>(origin);
+      d = static_cast<float>(d);
+    }
+    if (d == 0) continue;
+    const TwoTerm n = two_sum(boundary, -origin);
+    if (!(std::fabs(n.hi / d) < std::numeric_limits<T>::max() / 2)) continue;
+    const T fast = round_quotient<T>(n, d, counts);
+    const T slow = round_quotient_exactly<T>(n, d);
+    if (fast != slow) {
+      std::printf("FAIL n = %a + %a, d = %a: fast %a, exact %a\n", n.hi, n.lo, d, double(fast), double(slow));
+      ADD_FAILURE() << "seed " << seed << " trial " << i;
+      return;
+    }
+  }
+  const double fast_share = 1.0 - double(counts.rounding_fallbacks) / double(counts.roundings);
+  std::printf("%llu roundings, %llu fallbacks\n", (unsigned long long)counts.roundings,
+              (unsigned long long)counts.rounding_fallbacks);
+  EXPECT_GE(fast_share, fast_share_at_least);
+}
+
+TEST(RoundedQuotient, DoubleFastPathsAgreeWithExactSearch) {
+  compare_paths_on_random_quotients<double>(7001, 0.99);
+}
+
+TEST(RoundedQuotient, FloatFastPathsAgreeWithExactSearch) {
+  compare_paths_on_random_quotients<float>(7002, 0.99);
+}
+
+TEST(RoundedQuotient, FallbackRunsOnMidpoints) {
+  PathCounts counts;
+  round_quotient<float>({1 + 0x1p-24, 0}, 1, counts);
+  round_quotient<double>({0x1p-1000, 0x1p-1060}, 0x1p80, counts);
+  EXPECT_EQ(counts.roundings, 2u);
+  EXPECT_EQ(counts.rounding_fallbacks, 2u);
+}
+
+}  // namespace
+}  // namespace celldda::exact
