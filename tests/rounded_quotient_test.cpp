@@ -16,7 +16,7 @@ namespace {
 template <class T>
 T rounded(double hi, double lo, double d) {
   PathCounts counts;
-  return round_quotient<T>({hi, lo}, d, counts);
+  return round_quotient<T>({hi, lo}, d, 1 / d, counts);
 }
 
 TEST(RoundedQuotient, DoubleMidpointsTieToEven) {
@@ -76,7 +76,7 @@ void compare_paths_on_random_quotients(unsigned seed, double fast_share_at_least
     if (d == 0) continue;
     const TwoTerm n = two_sum(boundary, -origin);
     if (!(std::fabs(n.hi / d) < std::numeric_limits<T>::max() / 2)) continue;
-    const T fast = round_quotient<T>(n, d, counts);
+    const T fast = round_quotient<T>(n, d, 1 / d, counts);
     const T slow = round_quotient_exactly<T>(n, d);
     if (fast != slow) {
       std::printf("FAIL n = %a + %a, d = %a: fast %a, exact %a\n", n.hi, n.lo, d, double(fast), double(slow));
@@ -100,8 +100,8 @@ TEST(RoundedQuotient, FloatFastPathsAgreeWithExactSearch) {
 
 TEST(RoundedQuotient, FallbackRunsOnMidpoints) {
   PathCounts counts;
-  round_quotient<float>({1 + 0x1p-24, 0}, 1, counts);
-  round_quotient<double>({0x1p-1000, 0x1p-1060}, 0x1p80, counts);
+  round_quotient<float>({1 + 0x1p-24, 0}, 1, 1, counts);
+  round_quotient<double>({0x1p-1000, 0x1p-1060}, 0x1p80, 0x1p-80, counts);
   EXPECT_EQ(counts.roundings, 2u);
   EXPECT_EQ(counts.rounding_fallbacks, 2u);
 }

@@ -24,66 +24,59 @@ namespace celldda {
 template <class T>
 class ExactCrossings {
  public:
+  /// A crossing: its correctly rounded time and its exact numerator, boundary - origin.
+  struct Crossing {
+    T time;
+    exact::TwoTerm distance{};
+  };
+
   explicit ExactCrossings(const Ray<T>& ray) {
     for (int a = 0; a < 3; ++a) {
       origin_[a] = ray.origin[a];
       direction_[a] = ray.direction[a];
+      inverse_[a] = 1.0 / direction_[a];
     }
   }
 
-  /// RN_T((boundary - o_a) / d_a), and that crossing becomes axis a's current one.
-  T time_of(int a, double boundary) {
-    distance_[a] = exact::two_sum(boundary, -origin_[a]);
-    return exact::round_quotient<T>(distance_[a], direction_[a], counts_);
+  /// Axis a's crossing of `boundary`: RN_T((boundary - o_a) / d_a).
+  CELLDDA_HOT_INLINE Crossing crossing(int a, double boundary) {
+    const exact::TwoTerm distance = exact::two_sum(boundary, -origin_[a]);
+    return {exact::round_quotient<T>(distance, direction_[a], inverse_[a], counts_), distance};
   }
 
-  /// Of the axes in `axes` (two or three, equal rounded times), those whose exact crossing
-  /// times are the least.
-  unsigned earliest(unsigned axes) {
+  /// sign(t_x - t_y) for t = n / d: sign(n_x d_y - n_y d_x) * sign(d_x d_y).
+  int compare(int a, const Crossing& x, int b, const Crossing& y) {
     ++counts_.tie_checks;
-    int best = axes & 1u ? 0 : 1;
-    unsigned result = 1u << best;
-    for (int a = best + 1; a < 3; ++a) {
-      if (!(axes >> a & 1u)) continue;
-      const int order = compare_crossings(a, best);
-      if (order < 0) {
-        best = a;
-        result = 1u << a;
-      } else if (order == 0) {
-        result |= 1u << a;
-      }
+    const exact::TwoTerm nx = x.distance, ny = y.distance;
+    const double dx = direction_[a], dy = direction_[b];
+    const int orientation = (dx < 0) == (dy < 0) ? 1 : -1;
+    if (nx.lo == 0 && ny.lo == 0) {
+      // Both numerators are doubles: each cross product is an exact canonical pair.
+      const exact::TwoTerm left = exact::two_product(nx.hi, dy);
+      const exact::TwoTerm right = exact::two_product(ny.hi, dx);
+      if (exact::product_is_exact(nx.hi, dy, left.hi) && exact::product_is_exact(ny.hi, dx, right.hi))
+        return orientation * exact::compare(left, right);
     }
-    return result;
+    return orientation * compare_exactly(nx, dy, ny, dx);
   }
 
   /// How often each exact decision needed its fallback.
   const exact::PathCounts& path_counts() const { return counts_; }
 
  private:
-  // sign(t_a - t_b) for t = n / d: sign(n_a d_b - n_b d_a) * sign(d_a d_b).
-  int compare_crossings(int a, int b) {
-    const exact::TwoTerm na = distance_[a], nb = distance_[b];
-    const double da = direction_[a], db = direction_[b];
-    const int orientation = (da < 0) == (db < 0) ? 1 : -1;
-    if (na.lo == 0 && nb.lo == 0) {
-      // Both numerators are doubles: each cross product is an exact canonical pair.
-      const exact::TwoTerm left = exact::two_product(na.hi, db);
-      const exact::TwoTerm right = exact::two_product(nb.hi, da);
-      if (exact::product_is_exact(na.hi, db, left.hi) && exact::product_is_exact(nb.hi, da, right.hi))
-        return orientation * exact::compare(left, right);
-    }
+  CELLDDA_COLD int compare_exactly(exact::TwoTerm nx, double dy, exact::TwoTerm ny, double dx) {
     ++counts_.tie_fallbacks;
     exact::ExactAccumulator sum;
-    sum.add_product(na.hi, db);
-    sum.add_product(na.lo, db);
-    sum.add_product(-nb.hi, da);
-    sum.add_product(-nb.lo, da);
-    return orientation * sum.sign();
+    sum.add_product(nx.hi, dy);
+    sum.add_product(nx.lo, dy);
+    sum.add_product(-ny.hi, dx);
+    sum.add_product(-ny.lo, dx);
+    return sum.sign();
   }
 
   std::array<double, 3> origin_{};
   std::array<double, 3> direction_{};
-  std::array<exact::TwoTerm, 3> distance_{};  // current boundary minus origin, exact
+  std::array<double, 3> inverse_{};  // fl(1 / d), for the rounding's correction term
   exact::PathCounts counts_;
 };
 

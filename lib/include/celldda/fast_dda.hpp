@@ -33,16 +33,21 @@ class FastCrossings {
     }
   }
 
-  T time_of(int a, double boundary) {
+  /// A crossing is its approximate time alone.
+  struct Crossing {
+    T time;
+  };
+
+  Crossing crossing(int a, double boundary) const {
     const double distance = boundary - origin_[a];
     // 1 / d overflows for |d| < 2^-1024 (then divide); 0 * inf never arises: an axis with
     // d == 0 has no crossings and is never asked.
     const double t = std::isfinite(inverse_[a]) ? distance * inverse_[a] : distance / direction_[a];
-    return std::clamp(static_cast<T>(t), t0_, t1_);
+    return {std::clamp(static_cast<T>(t), t0_, t1_)};
   }
 
   /// Equal rounded times are taken as a tie.
-  unsigned earliest(unsigned axes) const { return axes; }
+  int compare(int, const Crossing&, int, const Crossing&) const { return 0; }
 
  private:
   std::array<double, 3> origin_{};

@@ -1,10 +1,12 @@
 // The traversal skeleton shared by the exact and fast modes: it walks the blocks of one level
 // and emits the contract's run-length list (section 3), zero-length entries included.
 //
-// Per axis the state is obvious: the next boundary the ray crosses, how many crossings are
-// left (known exactly from the end indices, which bounds the loop and proves termination)
-// and the time of the next crossing. Where times come from, and how ties among equal times
-// are settled, is the Crossings policy's business (exact_crossings.hpp, fast_crossings.hpp).
+// Per axis the state is obvious: the next boundary crossing, the one after it, and how many
+// crossings are left (known exactly from the end indices, which bounds the loop and proves
+// termination). The crossing after the next is computed ahead so that its cost overlaps the
+// following steps instead of lengthening the chain from one step to the next. Where crossing
+// times come from and how crossings with equal rounded times compare exactly is the Crossings
+// policy's business (exact_dda.hpp, fast_dda.hpp).
 //
 // An event is the earliest crossing time t; the axes crossing at t split into P (moving +)
 // and N (moving -). At t the point already has the new index on P and still the old one on
@@ -22,9 +24,12 @@
 namespace celldda {
 
 /// Iterates the run-length list of a valid ray at one level; `next` yields entries in order.
-/// Crossings is a policy with `T time_of(int axis, double boundary)` (the crossing time of
-/// that axis at that boundary, made current for the axis) and `unsigned earliest(unsigned
-/// axes)` (of axes whose times are equal, those whose crossings are truly the earliest).
+///
+/// Crossings is a policy with a type `Crossing` that has a member `T time` (the crossing's
+/// time rounded to T; rounding must be monotone), a function `Crossing crossing(int axis,
+/// double boundary)`, and `int compare(int a, const Crossing&, int b, const Crossing&)`, the
+/// sign of the difference of the two crossings' times, asked only when their rounded times
+/// are equal.
 template <class T, class Crossings>
 class RunLengthDDA {
  public:
@@ -41,18 +46,23 @@ class RunLengthDDA {
       current_[a] = first * edge;
       // Block b spans [b D - h, (b + 1) D - h); moving + it is left at its upper boundary,
       // moving - at its lower one. Boundaries are multiples of 1/2 below 2^33: exact.
+      double boundary = 0;
       if (last > first) {
         axis.crossings_left = last - first;
         axis.index_step = edge;
-        axis.boundary = static_cast<double>((first + 1) * edge) - h;
+        boundary = static_cast<double>((first + 1) * edge) - h;
         positive_axes_ |= 1u << a;
       } else if (last < first) {
         axis.crossings_left = first - last;
         axis.index_step = -edge;
-        axis.boundary = static_cast<double>(first * edge) - h;
+        boundary = static_cast<double>(first * edge) - h;
       }
       axis.boundary_step = static_cast<double>(axis.index_step);
-      axis.time = axis.crossings_left > 0 ? crossings_.time_of(a, axis.boundary) : never;
+      if (axis.crossings_left > 0) axis.next = crossings_.crossing(a, boundary);
+      if (axis.crossings_left > 1) {
+        axis.following_boundary = boundary + axis.boundary_step;
+        axis.following = crossings_.crossing(a, axis.following_boundary);
+      }
     }
   }
 
@@ -64,17 +74,25 @@ class RunLengthDDA {
       return true;
     }
     if (finished_) return false;
-    const T t = std::min(std::min(axis_[0].time, axis_[1].time), axis_[2].time);
+    const T t = std::min(std::min(axis_[0].next.time, axis_[1].next.time), axis_[2].next.time);
     if (t == never) {
       entry = {coordinates(current_), enter_, t1_};
       finished_ = true;
       return true;
     }
-    unsigned at_t = (axis_[0].time == t) | (axis_[1].time == t) << 1 | (axis_[2].time == t) << 2;
-    if (at_t & (at_t - 1)) at_t = crossings_.earliest(at_t);  // rounded times tie: decide
+    const unsigned at_t = (axis_[0].next.time == t) | (axis_[1].next.time == t) << 1 |
+                          (axis_[2].next.time == t) << 2;
     entry = {coordinates(current_), enter_, t};
-    const unsigned plus = at_t & positive_axes_;
-    if (plus != 0 && plus != at_t) {
+    enter_ = t;
+    if ((at_t & (at_t - 1)) == 0) {  // one axis: the common step, without a branch on which
+      static constexpr int axis_of_bit[5] = {0, 0, 1, 0, 2};
+      advance(axis_of_bit[at_t]);
+      return true;
+    }
+    // Rounded times tie: decide which crossings are truly first, then step them together.
+    const unsigned crossing = earliest(at_t);
+    const unsigned plus = crossing & positive_axes_;
+    if (plus != 0 && plus != crossing) {
       std::array<std::int64_t, 3> half_stepped = current_;
       for (int a = 0; a < 3; ++a)
         if (plus >> a & 1u) half_stepped[a] += axis_[a].index_step;
@@ -82,8 +100,7 @@ class RunLengthDDA {
       has_pending_ = true;
     }
     for (int a = 0; a < 3; ++a)
-      if (at_t >> a & 1u) advance(a);
-    enter_ = t;
+      if (crossing >> a & 1u) advance(a);
     return true;
   }
 
@@ -91,25 +108,46 @@ class RunLengthDDA {
   const Crossings& crossings() const { return crossings_; }
 
  private:
+  using Crossing = typename Crossings::Crossing;
   static constexpr T never = std::numeric_limits<T>::infinity();
 
   struct Axis {
-    double boundary = 0;             // the next boundary crossed
+    Crossing next{never};            // the next crossing; time `never` when none is left
+    Crossing following{never};       // the one after it, when crossings_left > 1
+    double following_boundary = 0;
     double boundary_step = 0;        // +-D
     std::int64_t index_step = 0;     // +-D, 0 when the axis never crosses
     std::int64_t crossings_left = 0;
-    T time = never;                  // of the next crossing
   };
+
+  // Of the axes in `axes` (two or three, equal rounded times), those whose crossings are
+  // truly the earliest.
+  unsigned earliest(unsigned axes) {
+    int best = axes & 1u ? 0 : 1;
+    unsigned result = 1u << best;
+    for (int a = best + 1; a < 3; ++a) {
+      if (!(axes >> a & 1u)) continue;
+      const int order = crossings_.compare(a, axis_[a].next, best, axis_[best].next);
+      if (order < 0) {
+        best = a;
+        result = 1u << a;
+      } else if (order == 0) {
+        result |= 1u << a;
+      }
+    }
+    return result;
+  }
 
   void advance(int a) {
     Axis& axis = axis_[a];
     current_[a] += axis.index_step;
-    if (--axis.crossings_left == 0) {
-      axis.time = never;
-      return;
+    axis.next = axis.following;
+    if (--axis.crossings_left > 1) {
+      axis.following_boundary += axis.boundary_step;
+      axis.following = crossings_.crossing(a, axis.following_boundary);
+    } else {
+      axis.following.time = never;
     }
-    axis.boundary += axis.boundary_step;
-    axis.time = crossings_.time_of(a, axis.boundary);
   }
 
   // Block origins stay inside int32: they lie between the two validated end voxels' blocks.

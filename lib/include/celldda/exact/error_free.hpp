@@ -7,6 +7,8 @@
 
 #include <cmath>
 
+#include "celldda/exact/ieee.hpp"
+
 namespace celldda::exact {
 
 /// hi + lo with hi = fl(hi + lo) and |lo| <= ulp(hi) / 2: the canonical pair for a value, so
@@ -18,7 +20,7 @@ struct TwoTerm {
 
 /// a + b exactly (Knuth's TwoSum, 6 flops). Exact for all finite a, b whose sum does not
 /// overflow, subnormals included: addition of subnormals is exact.
-inline TwoTerm two_sum(double a, double b) {
+CELLDDA_HOT_INLINE TwoTerm two_sum(double a, double b) {
   const double s = a + b;
   const double b_virtual = s - a;
   const double a_virtual = s - b_virtual;
@@ -28,7 +30,7 @@ inline TwoTerm two_sum(double a, double b) {
 /// a * b exactly, with one fma. Exact when the product neither overflows nor has bits
 /// below 2^-1074 (then fma(a, b, -p) is the representable error): callers check this with
 /// product_is_exact().
-inline TwoTerm two_product(double a, double b) {
+CELLDDA_HOT_INLINE TwoTerm two_product(double a, double b) {
   const double p = a * b;
   return {p, std::fma(a, b, -p)};
 }

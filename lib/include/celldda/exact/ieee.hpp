@@ -13,6 +13,16 @@
 #error "celldda's exact mode needs IEEE arithmetic: do not compile it with -ffast-math"
 #endif
 
+// CELLDDA_COLD marks the exact fallbacks: out of line and out of the hot path's way.
+// CELLDDA_HOT_INLINE marks the per-step fast paths, which compilers otherwise may call.
+#if defined(__GNUC__) || defined(__clang__)
+#define CELLDDA_COLD __attribute__((noinline, cold))
+#define CELLDDA_HOT_INLINE inline __attribute__((always_inline))
+#else
+#define CELLDDA_COLD
+#define CELLDDA_HOT_INLINE inline
+#endif
+
 namespace celldda::exact {
 
 static_assert(std::numeric_limits<double>::is_iec559 && std::numeric_limits<float>::is_iec559,

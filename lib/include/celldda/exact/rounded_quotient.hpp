@@ -5,12 +5,11 @@
 //  1. lo == 0: IEEE division rounds n / d correctly by itself. For float, the double quotient
 //     qd = RN53(n / d) rounds to the right float unless qd is a float midpoint: a midpoint
 //     strictly between n / d and qd would be a double nearer to n / d than qd.
-//  2. double, lo != 0: the remainder r = n.hi - q d of q = RN(n.hi / d) is exact (a correctly
-//     rounded quotient has a representable remainder, Boldo & Daumas 2003), so
-//     (n / d - q) * d = r + lo exactly, and two_sum compares it with the half gaps to q's
-//     neighbours exactly. Stepping to a neighbour costs one Sterbenz subtraction.
-//  3. Otherwise (underflow range, a float midpoint, two steps needed) the midpoints are
-//     compared with n / d in the exact accumulator.
+//  2. double, lo != 0: the remainder of RN(n.hi / d) is exact, so a double-double correction
+//     with a proven error bound rounds correctly unless n / d is within 2^-48 ulp of a
+//     midpoint (round_quotient_corrected).
+//  3. Otherwise (underflow range, a float midpoint or subnormal, exact midpoint ties) the
+//     midpoints are compared with n / d in the exact accumulator.
 #pragma once
 
 #include <cmath>
@@ -37,7 +36,7 @@ inline int side_of_midpoint(TwoTerm n, double d, double q, double gap) {
 /// RN_T(n / d) by exact midpoint comparisons alone. |n / d| must not exceed T's largest
 /// finite value (a crossing inside [t0, t1] does not).
 template <class T>
-T round_quotient_exactly(TwoTerm n, double d) {
+CELLDDA_COLD T round_quotient_exactly(TwoTerm n, double d) {
   constexpr T largest = std::numeric_limits<T>::max();
   const double estimate = n.hi / d;  // within a few ulps of n / d
   T q = std::fabs(estimate) >= largest ? std::copysign(largest, static_cast<T>(estimate))
@@ -62,60 +61,58 @@ T round_quotient_exactly(TwoTerm n, double d) {
 
 namespace detail {
 
-// Path 2 for a positive quotient: a = |n.hi|, b = lo with n's sign taken out, c = |d|,
-// p = RN(a / c). Returns 0 when this path cannot decide (the caller falls back).
-// Ranges: a and p in [2^-960, 2^1020] keep r, the half gaps and p * c clear of underflow and
-// overflow (p * c is within a factor 1 +- 2^-52 of a, so its lowest bit is >= 2^-1065).
-inline double round_positive_quotient(double a, double b, double c, double p) {
-  if (!(a >= 0x1p-960 && a <= 0x1p1020 && p >= 0x1p-960 && p <= 0x1p1020)) return 0;
-  const double r = std::fma(-p, c, a);        // a - p c, exact
-  const TwoTerm excess = two_sum(r, b);       // (a + b) - p c = (|n / d| - p) * c, exact
-  const double up = next_up(p);
-  const double down = next_down(p);
-  const double half_up = c * ((up - p) * 0.5);      // c times a power of two: exact
-  const double half_down = c * ((p - down) * 0.5);
-  const int vs_up = compare(excess, {half_up, 0});
-  const int vs_down = compare(excess, {-half_down, 0});
-  if (vs_up < 0 && vs_down > 0) return p;
-  if (vs_up == 0) return has_even_significand(p) ? p : up;
-  if (vs_down == 0) return has_even_significand(p) ? p : down;
-  // One neighbour over. |excess| <= half_up + |b| <= 3 half_up (|b| <= ulp(a)/2 and
-  // c ulp(p) >= ulp(a)/2), so excess.hi -+ 2 half is exact by Sterbenz when the half gap on
-  // that side is the one bounding |excess| (not below a power of two).
-  if (vs_up > 0) {
-    const TwoTerm moved = two_sum(excess.hi - 2 * half_up, excess.lo);
-    const double half_next = c * ((next_up(up) - up) * 0.5);
-    if (compare(moved, {half_next, 0}) < 0 && compare(moved, {-half_up, 0}) > 0) return up;
-  } else if (half_down == half_up) {
-    const TwoTerm moved = two_sum(excess.hi + 2 * half_down, excess.lo);
-    const double half_next = c * ((down - next_down(down)) * 0.5);
-    if (compare(moved, {half_down, 0}) < 0 && compare(moved, {-half_next, 0}) > 0) return down;
-  }
-  return 0;
+/// Path 2: RN(n / d) in double when n.lo != 0, or 0 when this path cannot prove its answer.
+///
+/// q0 = RN(n.hi / d) leaves the exact remainder r = n.hi - q0 d (Boldo & Daumas), so
+/// n / d = q0 + (r + n.lo) / d exactly. The correction c = fl(fl(r + n.lo) * fl(1 / d)) has
+/// relative error below 3.01 u (u = 2^-53, three roundings) and |n / d - q0| <= 1.5 ulp(q0)
+/// (|r| <= |d| ulp(q0) / 2, |n.lo| <= ulp(n.hi) / 2 <= |d| ulp(q0)), so q0 + c is n / d within
+/// 4.52 u ulp(q0) < 2^-49 ulp(s) for s = RN(q0 + c) (s is within two ulps of q0, so
+/// ulp(q0) <= 2 ulp(s)). FastTwoSum gives z = q0 + c - s exactly; s = RN(n / d) when
+/// |z| < (1/2 - 2^-48) ulp(s), since then n / d - s = z + error stays inside the half gaps
+/// around s. Not for s a power of two, whose lower gap is half as wide, nor outside
+/// |n.hi|, |q0| in [2^-960, 2^1020], where r, c and ulp(s) could underflow or overflow.
+/// The test fails with a probability near 2^-47; a NaN or inf from 1/d fails it too.
+CELLDDA_HOT_INLINE double round_quotient_corrected(TwoTerm n, double d, double inverse_d, double q0) {
+  const double r = std::fma(-q0, d, n.hi);
+  const double correction = (r + n.lo) * inverse_d;
+  const double s = q0 + correction;
+  const double z = correction - (s - q0);
+  constexpr std::uint64_t exponent_bits = 0x7ff0000000000000u;
+  constexpr std::uint64_t fraction_bits = 0x000fffffffffffffu;
+  const std::uint64_t s_bits = to_bits(s);
+  const double ulp_s = from_bits<double>((s_bits & exponent_bits) - (std::uint64_t{52} << 52));
+  const double magnitude_n = std::fabs(n.hi), magnitude_q = std::fabs(q0);
+  const bool in_range = magnitude_n >= 0x1p-960 && magnitude_n <= 0x1p1020 &&
+                        magnitude_q >= 0x1p-960 && magnitude_q <= 0x1p1020;
+  const bool proven = std::fabs(z) < ulp_s * (0.5 - 0x1p-48) && (s_bits & fraction_bits) != 0;
+  return in_range && proven ? s : 0;
+}
+
+// A double qd is a float midpoint when, in the float normal range, its 52-bit fraction has
+// bit 28 (the first below float's 23) set and nothing below it.
+CELLDDA_HOT_INLINE bool is_float_midpoint_or_subnormal(double qd) {
+  constexpr std::uint64_t below_float = (std::uint64_t{1} << 29) - 1;
+  constexpr std::uint64_t half_float_ulp = std::uint64_t{1} << 28;
+  return (to_bits(qd) & below_float) == half_float_ulp || std::fabs(qd) < 0x1p-125;
 }
 
 }  // namespace detail
 
-/// RN_T(n / d), counted in `counts`. n / d must be finite in T (see round_quotient_exactly).
+/// RN_T(n / d), counted in `counts`; `inverse_d` is fl(1 / d). n / d must be finite in T (see
+/// round_quotient_exactly).
 template <class T>
-T round_quotient(TwoTerm n, double d, PathCounts& counts) {
+CELLDDA_HOT_INLINE T round_quotient(TwoTerm n, double d, double inverse_d, PathCounts& counts) {
   ++counts.roundings;
   const double q = n.hi / d;
   if constexpr (std::is_same_v<T, double>) {
     if (n.lo == 0) return q;
-    const bool negative = (n.hi < 0) != (d < 0);
-    const double magnitude = detail::round_positive_quotient(
-        std::fabs(n.hi), n.hi < 0 ? -n.lo : n.lo, std::fabs(d), std::fabs(q));
-    if (magnitude != 0) return negative ? -magnitude : magnitude;
+    const double corrected = detail::round_quotient_corrected(n, d, inverse_d, q);
+    if (corrected != 0) return corrected;
   } else {
     static_assert(std::is_same_v<T, float>, "T is float or double");
-    if (n.lo == 0) {
-      const float rounded = static_cast<float>(q);
-      if (static_cast<double>(rounded) == q) return rounded;
-      const float other = q > rounded ? next_up(rounded) : next_down(rounded);
-      // The sum of two neighbouring floats is exact in double, and so is halving it.
-      if (q != (static_cast<double>(rounded) + other) * 0.5) return rounded;
-    }
+    (void)inverse_d;
+    if (n.lo == 0 && !detail::is_float_midpoint_or_subnormal(q)) return static_cast<float>(q);
   }
   ++counts.rounding_fallbacks;
   return round_quotient_exactly<T>(n, d);
