@@ -26,9 +26,6 @@ add_executable(celldda-oracle
   tool/trace_options.cpp)
 target_link_libraries(celldda-oracle PRIVATE celldda_oracle celldda_project_options)
 
-option(CELLDDA_BUILD_ORACLE_TESTS "Build the oracle's self-checks (ctest)" ON)
-if(CELLDDA_BUILD_ORACLE_TESTS)
-  # The top level enables testing only after this directory is added.
-  enable_testing()
+if(CELLDDA_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

@@ -4,8 +4,8 @@ namespace celldda::oracle {
 
 AxisCrossings::AxisCrossings(const AxisLattice& axis, std::int64_t index_at_t0,
                              std::int64_t index_at_t1)
-    : remaining_(static_cast<std::uint64_t>(index_at_t1 >= index_at_t0 ? index_at_t1 - index_at_t0
-                                                                       : index_at_t0 - index_at_t1)) {
+    : remaining_(static_cast<std::uint64_t>(
+          index_at_t1 >= index_at_t0 ? index_at_t1 - index_at_t0 : index_at_t0 - index_at_t1)) {
   if (remaining_ == 0) return;
   // Moving up, the first boundary met is the bottom of the next block; moving down, it is
   // the bottom of the current one. Boundaries are D apart in x, so D/|d| apart in t.

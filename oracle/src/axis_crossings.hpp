@@ -20,9 +20,13 @@ class AxisCrossings {
 
   bool empty() const { return remaining_ == 0; }
 
+  /// How many times are left.
+  std::uint64_t size() const { return remaining_; }
+
   /// The earliest time not yet popped. Requires !empty().
   const mpq_class& front() const { return next_; }
 
+  /// Drops the front time. Requires !empty().
   void pop() {
     if (--remaining_ != 0) next_ += spacing_;
   }

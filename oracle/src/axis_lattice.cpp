@@ -2,8 +2,8 @@
 
 namespace celldda::oracle {
 
-AxisLattice::AxisLattice(const mpq_class& origin, const mpq_class& direction,
-                         Convention convention, unsigned level)
+AxisLattice::AxisLattice(const mpq_class& origin, const mpq_class& direction, Convention convention,
+                         unsigned level)
     : origin_(origin),
       direction_(direction),
       offset_(convention == Convention::cell ? mpq_class(-1, 2) : mpq_class(0)),
@@ -35,8 +35,6 @@ mpq_class AxisLattice::boundary_time(std::int64_t k) const {
   return (boundary - origin_) / direction_;
 }
 
-mpq_class AxisLattice::boundary_spacing() const {
-  return mpq_class(block_edge_) / abs(direction_);
-}
+mpq_class AxisLattice::boundary_spacing() const { return mpq_class(block_edge_) / abs(direction_); }
 
 }  // namespace celldda::oracle

@@ -39,8 +39,8 @@ class AxisLattice {
  private:
   mpq_class origin_;
   mpq_class direction_;
-  mpq_class offset_;       // s
-  mpz_class block_edge_;   // D
+  mpq_class offset_;      // s
+  mpz_class block_edge_;  // D
   int direction_sign_;
   // (x(t) - s) / D = (A/B) + t*(C/E) with A/B = (o - s)/D and C/E = d/D in lowest terms; at
   // t = p/q that is (A*E*q + C*B*p) / (B*E*q). These are A*E, C*B and B*E.

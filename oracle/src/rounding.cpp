@@ -1,9 +1,8 @@
-// Round-to-nearest-even of a rational, done in integers: find the binary exponent, scale the
-// rational so that its integer part has the format's precision, and let the remainder decide.
+// Round-to-nearest-even of a rational, done in integers: scale the rational by a power of two
+// so that its integer part has the format's precision, and let the remainder decide.
 #include "celldda_oracle/rounding.hpp"
 
 #include <cmath>
-#include <cstdint>
 #include <limits>
 #include <type_traits>
 
@@ -15,60 +14,70 @@ namespace {
 static_assert(std::is_same_v<CGAL::Exact_rational, mpq_class>,
               "the oracle works on GMP's mpq_class; configure CGAL with GMPXX");
 
-/// floor(log2(n / d)) for positive integers n and d.
-long binary_exponent(const mpz_class& n, const mpz_class& d) {
-  long e = static_cast<long>(mpz_sizeinbase(n.get_mpz_t(), 2)) -
-           static_cast<long>(mpz_sizeinbase(d.get_mpz_t(), 2));
-  // Now 2^(e-1) < n/d < 2^(e+1); one comparison with 2^e settles it.
-  mpz_class lhs = n;
-  mpz_class rhs = d;
-  if (e >= 0) {
-    rhs <<= static_cast<mp_bitcnt_t>(e);
-  } else {
-    lhs <<= static_cast<mp_bitcnt_t>(-e);
-  }
-  return lhs < rhs ? e - 1 : e;
+/// Integers reused from call to call: rounding runs twice per entry, and fresh mpz_class
+/// temporaries would cost an allocation each.
+struct Scratch {
+  mpz_class num;
+  mpz_class den;
+  mpz_class mantissa;
+  mpz_class remainder;
+};
+
+void shift_left(mpz_class& value, long bits) {
+  mpz_mul_2exp(value.get_mpz_t(), value.get_mpz_t(), static_cast<mp_bitcnt_t>(bits));
 }
 
 /// `value` rounded to nearest-even in the IEEE binary format of T (float or double).
 template <class T>
 T round_to(const mpq_class& value) {
   using limits = std::numeric_limits<T>;
-  const int sign = sgn(value);
-  if (sign == 0) return T(0);
-  constexpr long precision = limits::digits;            // 53 or 24, the hidden bit included
+  constexpr long precision = limits::digits;               // 53 or 24, the hidden bit included
   constexpr long min_exponent = limits::min_exponent - 1;  // of the smallest normal: -1022, -126
   constexpr long max_exponent = limits::max_exponent - 1;  // of the largest finite: 1023, 127
+  const int sign = sgn(value);
+  if (sign == 0) return T(0);
+  const auto signed_value = [sign](T magnitude) { return sign > 0 ? magnitude : -magnitude; };
 
-  const mpz_class n = abs(value.get_num());
-  const mpz_class& d = value.get_den();
-  const long e = binary_exponent(n, d);
-  if (e > max_exponent) return sign > 0 ? limits::infinity() : -limits::infinity();
+  thread_local Scratch s;
+  mpz_abs(s.num.get_mpz_t(), value.get_num_mpz_t());
+  s.den = value.get_den();
+  // e = floor(log2(num/den)): the bit lengths give it or one more, and after aligning num
+  // with den one comparison tells which.
+  long e = static_cast<long>(mpz_sizeinbase(s.num.get_mpz_t(), 2)) -
+           static_cast<long>(mpz_sizeinbase(s.den.get_mpz_t(), 2));
+  if (e >= 0) {
+    shift_left(s.den, e);
+  } else {
+    shift_left(s.num, -e);
+  }
+  if (s.num < s.den) {
+    --e;
+    shift_left(s.num, 1);
+  }
+  // Now num/den = |value| / 2^e, in [1, 2).
+  if (e > max_exponent) return signed_value(limits::infinity());
   // Below half the smallest subnormal, 2^(min_exponent - precision), everything rounds to 0.
-  if (e < min_exponent - precision) return sign > 0 ? T(0) : -T(0);
+  if (e < min_exponent - precision) return signed_value(T(0));
 
   // The place value of the last kept bit; subnormals keep fewer bits, not a smaller place.
   const long quantum = (e > min_exponent ? e : min_exponent) - (precision - 1);
-  mpz_class scaled_n = n;
-  mpz_class scaled_d = d;
-  if (quantum >= 0) {
-    scaled_d <<= static_cast<mp_bitcnt_t>(quantum);
+  // |value| / 2^quantum = (num/den) * 2^(e - quantum), and e - quantum >= -1.
+  if (e - quantum >= 0) {
+    shift_left(s.num, e - quantum);
   } else {
-    scaled_n <<= static_cast<mp_bitcnt_t>(-quantum);
+    shift_left(s.den, quantum - e);
   }
-  mpz_class mantissa;
-  mpz_class remainder;
-  mpz_tdiv_qr(mantissa.get_mpz_t(), remainder.get_mpz_t(), scaled_n.get_mpz_t(),
-              scaled_d.get_mpz_t());
-  remainder <<= 1;
-  const int against_half = cmp(remainder, scaled_d);
-  if (against_half > 0 || (against_half == 0 && mpz_odd_p(mantissa.get_mpz_t()))) ++mantissa;
-
+  mpz_tdiv_qr(s.mantissa.get_mpz_t(), s.remainder.get_mpz_t(), s.num.get_mpz_t(),
+              s.den.get_mpz_t());
+  shift_left(s.remainder, 1);
+  const int against_half = cmp(s.remainder, s.den);
+  if (against_half > 0 || (against_half == 0 && mpz_odd_p(s.mantissa.get_mpz_t()))) {
+    ++s.mantissa;
+  }
   // mantissa <= 2^precision is exact in T, and so is mantissa * 2^quantum unless it overflows,
   // where ldexp gives infinity, which is what round-to-nearest gives there too.
-  const T magnitude = std::ldexp(static_cast<T>(mpz_get_ui(mantissa.get_mpz_t())),
-                                 static_cast<int>(quantum));
-  return sign > 0 ? magnitude : -magnitude;
+  return signed_value(
+      std::ldexp(static_cast<T>(mpz_get_ui(s.mantissa.get_mpz_t())), static_cast<int>(quantum)));
 }
 
 }  // namespace

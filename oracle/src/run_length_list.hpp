@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include <gmpxx.h>
@@ -30,6 +31,12 @@ class RunLengthList {
     }
     entries_.push_back({ijk, low, high});
     return true;
+  }
+
+  /// Makes room for about `count` entries (at most the cap), sparing the copies of exact
+  /// times that growing the vector would make.
+  void reserve(std::uint64_t count) {
+    entries_.reserve(static_cast<std::size_t>(count < max_entries_ ? count : max_entries_));
   }
 
   bool truncated() const { return truncated_; }

@@ -43,8 +43,7 @@ bool next_instant(std::array<AxisCrossings, 3>& crossings, const ExactRay& ray,
 /// Samples c over the pieces of [t0, t1] into `runs`, until the end or the cap.
 class PieceSampler {
  public:
-  PieceSampler(const ExactRay& ray, Grid grid, RunLengthList& runs)
-      : c_(ray, grid), runs_(runs) {}
+  PieceSampler(const ExactRay& ray, Grid grid, RunLengthList& runs) : c_(ray, grid), runs_(runs) {}
 
   const Membership& membership() const { return c_; }
 
@@ -76,6 +75,9 @@ void sample_pieces(const ExactRay& ray, Grid grid, RunLengthList& runs) {
       AxisCrossings(c.axis(0), c.index_at(0, ray.t0), c.index_at(0, ray.t1)),
       AxisCrossings(c.axis(1), c.index_at(1, ray.t0), c.index_at(1, ray.t1)),
       AxisCrossings(c.axis(2), c.index_at(2, ray.t0), c.index_at(2, ray.t1))};
+  // About one entry per crossing: fewer where same-sign crossings tie, more where mixed-sign
+  // ones do or an end is on a boundary.
+  runs.reserve(1 + crossings[0].size() + crossings[1].size() + crossings[2].size());
   mpq_class previous = ray.t0;
   mpq_class instant;
   while (next_instant(crossings, ray, instant)) {

@@ -36,14 +36,11 @@ int main(int argc, char** argv) {
   TraceOptions options;
   std::string error;
   switch (parse_trace_options(std::vector<std::string>(argv + 2, argv + argc), options, error)) {
-    case ParseResult::help:
-      std::fputs(trace_usage, stdout);
-      return 0;
+    case ParseResult::help: std::fputs(trace_usage, stdout); return 0;
     case ParseResult::bad:
       std::fprintf(stderr, "celldda-oracle trace: %s\n%s", error.c_str(), trace_usage);
       return 2;
-    case ParseResult::run:
-      break;
+    case ParseResult::run: break;
   }
   return run_trace(options);
 }

@@ -1,0 +1,2 @@
+# Google Benchmark suite: filled by the benchmark issue (#5).
+message(STATUS "celldda: no benchmarks yet")

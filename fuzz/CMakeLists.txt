@@ -1,0 +1,2 @@
+# libFuzzer targets: filled by the harness issue (#4).
+message(STATUS "celldda: no fuzz targets yet")

@@ -1,0 +1,30 @@
+# Sourced by the scripts here: installs the Debian packages a command needs, when missing.
+# Runs apt-get update once before the first install; uses sudo when not root.
+
+celldda_require_packages() {
+  local missing=()
+  local package
+  for package in "$@"; do
+    if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
+      missing+=("$package")
+    fi
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  local as_root=()
+  if [ "$(id -u)" -ne 0 ]; then
+    command -v sudo >/dev/null || { echo "celldda: need root (or sudo) to install: ${missing[*]}" >&2; return 1; }
+    as_root=(sudo)
+  fi
+  echo "celldda: installing ${missing[*]}"
+  "${as_root[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+}
+
+# What building and testing the library, the tool, the oracle and the properties needs.
+celldda_build_packages=(g++ cmake ninja-build libgtest-dev libcgal-dev libgmp-dev libmpfr-dev
+  librapidcheck-dev)
+# The fuzz targets and the sanitizer builds (clang with libFuzzer and the sanitizer runtimes).
+celldda_fuzz_packages=(clang libclang-rt-14-dev)
+# The benchmarks, their OpenVDB and NanoVDB baselines and the report's plot.
+celldda_bench_packages=(libbenchmark-dev libopenvdb-dev libnanovdb-dev libtbb-dev
+  libboost-iostreams-dev gnuplot-nox)
