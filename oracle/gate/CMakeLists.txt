@@ -1,0 +1,29 @@
+# celldda-gate: the library's modes against the oracle on a seeded corpus of hard rays.
+add_executable(celldda-gate
+  case_files.cpp
+  comparison.cpp
+  failure_report.cpp
+  gate_corpus.cpp
+  gate_main.cpp
+  tally.cpp)
+target_link_libraries(celldda-gate PRIVATE celldda_oracle celldda_project_options)
+find_package(Threads REQUIRED)
+target_link_libraries(celldda-gate PRIVATE Threads::Threads)
+# The reproduction line a failure prints names the two tools by their built paths.
+if(TARGET celldda_tool)
+  set(tool_path "$<TARGET_FILE:celldda_tool>")
+else()
+  set(tool_path "celldda")
+endif()
+target_compile_definitions(celldda-gate PRIVATE CELLDDA_TOOL_PATH="${tool_path}"
+  CELLDDA_ORACLE_TOOL_PATH="$<TARGET_FILE:celldda-oracle>")
+
+if(CELLDDA_BUILD_TESTS)
+  # The differential gate of every test run: 24,000 rays, exact mode, both cores.
+  add_test(NAME oracle.gate.differential
+    COMMAND celldda-gate --rays 24000 --modes exact --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/ctest)
+  # Every kept hard case, in every grid and precision.
+  add_test(NAME oracle.gate.cases
+    COMMAND celldda-gate --rays 0 --cases ${PROJECT_SOURCE_DIR}/oracle/cases --modes exact --quiet
+      --out ${CMAKE_CURRENT_BINARY_DIR}/ctest-cases)
+endif()
