@@ -5,6 +5,7 @@ include(GoogleTest)
 add_executable(celldda_tests
   contract_examples_test.cpp
   exact_accumulator_test.cpp
+  exact_signs_test.cpp
   hand_worked_test.cpp
   invariance_test.cpp
   rejection_test.cpp

@@ -11,6 +11,15 @@
 // An event is the earliest crossing time t; the axes crossing at t split into P (moving +)
 // and N (moving -). At t the point already has the new index on P and still the old one on
 // N (floor), so when both are non-empty the cell "P stepped, N not" is a zero-length entry.
+//
+// Levels and restarts: the iterator walks any level and starts from any VoxelSpan, with the
+// ray's t0 and t1 as the first entry's and last entry's times. A tree adapter that finds a
+// block entry worth descending into restarts a finer iterator over that entry: the same ray
+// with t0, t1 set to the entry's times, and the span of voxels the entry covers. Crossing
+// times depend only on (boundary - o) / d, so the finer list's times agree bit for bit with
+// the coarser one's. The span's ends are the voxels at the entry's ends, taken as limits
+// where the entry's run is open: at an end reached by a crossing in + the run is closed at
+// its start and open at its exit, in - the other way round (contract section 3).
 #pragma once
 
 #include <algorithm>
