@@ -1,2 +1,39 @@
-# Google Benchmark suite: filled by the benchmark issue (#5).
-message(STATUS "celldda: no benchmarks yet")
+# Benchmarks (issue 5): celldda's modes beside OpenVDB's math::DDA and NanoVDB's DDA and HDDA
+# (celldda-bench), their errors against the exact oracle (celldda-bench-errors), and the
+# allocation check (a ctest test). scripts/bench builds and runs them and writes the report.
+find_package(benchmark REQUIRED)
+list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
+find_package(OpenVDB REQUIRED)
+# NanoVDB (libnanovdb-dev) is header-only and installs no CMake package.
+find_path(NANOVDB_INCLUDE_DIR nanovdb/util/HDDA.h REQUIRED)
+
+# Every traversal, one translation unit each: OpenVDB's and NanoVDB's headers stay apart.
+add_library(celldda_bench_implementations STATIC
+  celldda_modes.cpp
+  baselines_openvdb.cpp
+  baselines_nanovdb.cpp)
+target_include_directories(celldda_bench_implementations PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(celldda_bench_implementations SYSTEM PRIVATE ${NANOVDB_INCLUDE_DIR})
+target_link_libraries(celldda_bench_implementations
+  PUBLIC celldda::celldda benchmark::benchmark
+  PRIVATE celldda_project_options OpenVDB::openvdb)
+# NanoVDB's DDA and HDDA leave mDelta unset on an axis with a zero direction, an axis they never
+# step; GCC sees the read through the inlining and warns about NanoVDB's code, not ours.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(baselines_nanovdb.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()
+
+add_executable(celldda-bench benchmarks.cpp)
+target_link_libraries(celldda-bench PRIVATE celldda_bench_implementations celldda_project_options)
+
+if(NOT TARGET celldda_oracle)
+  message(FATAL_ERROR "the benchmarks' error report needs the oracle: CELLDDA_BUILD_ORACLE=ON")
+endif()
+add_executable(celldda-bench-errors error_report.cpp)
+target_link_libraries(celldda-bench-errors
+  PRIVATE celldda_bench_implementations celldda_oracle celldda_project_options)
+
+# ctest looks for tests from the build folder's root, which only enable_testing() at the top
+# level provides; with tests off, run `ctest --test-dir <build>/bench`.
+enable_testing()
+include(allocation_test.cmake)

@@ -4,6 +4,8 @@ add_library(celldda_project_options INTERFACE)
 target_compile_features(celldda_project_options INTERFACE cxx_std_17)
 target_compile_options(celldda_project_options INTERFACE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion>
+  # GoogleTest's TYPED_TEST_SUITE leaves its variadic argument empty.
+  $<$<CXX_COMPILER_ID:Clang>:-Wno-gnu-zero-variadic-macro-arguments>
   # Exactness arguments assume every operation rounds once: no contraction into fma
   # except where the code calls std::fma itself.
   $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)

@@ -1,0 +1,36 @@
+// How a user turns the stepping of OpenVDB's or NanoVDB's node DDA into the contract's entry
+// list (voxel, t_enter, t_exit): the loop `do { ... } while (dda.step())` their ray marchers
+// use, with the first voxel entered at t0, each step's time() as the exit of one voxel and the
+// entry of the next, and the last voxel left at t1.
+#pragma once
+
+#include <cstdint>
+
+#include "celldda/ray.hpp"
+#include "implementations.hpp"
+
+namespace celldda::bench {
+
+/// Drives an initialised `dda` (voxel(), step(), time()) over [t0, t1], at most `cap`
+/// entries; the recipes need not stop by themselves (t + tDelta == t), the cap bounds them.
+template <class T, class Dda, class Sink>
+inline Outcome drive_node_dda(Dda& dda, T t0, T t1, std::uint64_t cap, Sink&& sink) {
+  Outcome driven;
+  T enter = t0;
+  for (;;) {
+    const auto& voxel = dda.voxel();
+    Entry<T> entry{{voxel[0], voxel[1], voxel[2]}, enter, t1};
+    const bool more = dda.step();
+    if (more) entry.t_exit = static_cast<T>(dda.time());
+    sink(static_cast<const Entry<T>&>(entry));
+    ++driven.entries;
+    if (!more) return driven;
+    if (driven.entries == cap) {
+      driven.truncated = true;
+      return driven;
+    }
+    enter = entry.t_exit;
+  }
+}
+
+}  // namespace celldda::bench

@@ -1,0 +1,360 @@
+#!/usr/bin/env python3
+"""Writes the benchmark report from celldda-bench's JSON (with repetitions) and
+celldda-bench-errors' JSON: report.md, figures.json (every raw figure) and
+time-vs-error.png (gnuplot).
+
+  report.py --benchmarks B.json --errors E.json --out DIR --compiler "g++ 12.2"
+            [--compare LABEL=OTHER_BENCHMARKS.json]
+
+Times are medians over the repetitions of the per-repetition figure; ratios are against
+OpenVDB's math::DDA<double> in node convention on the same ray set, from the same run.
+"""
+
+import argparse
+import json
+import math
+import os
+import statistics
+import subprocess
+
+IMPLEMENTATIONS = ["celldda-exact", "celldda-fast", "celldda-seed", "openvdb-dda", "nanovdb-dda",
+                   "nanovdb-hdda"]
+CELLDDA_MODES = ["celldda-exact", "celldda-fast", "celldda-seed"]
+CONVENTIONS = ["cell", "node"]
+PRECISIONS = ["double", "float"]
+RAY_SETS = ["long", "short", "hard"]
+BASELINE = ("openvdb-dda", "node", "double")
+
+
+def quantile(sorted_values, q):
+    """Linear interpolation between closest ranks."""
+    position = (len(sorted_values) - 1) * q
+    low = math.floor(position)
+    high = min(low + 1, len(sorted_values) - 1)
+    return sorted_values[low] + (sorted_values[high] - sorted_values[low]) * (position - low)
+
+
+def summary(values):
+    ordered = sorted(values)
+    return {"repetitions": ordered, "median": statistics.median(ordered), "min": ordered[0],
+            "max": ordered[-1], "q1": quantile(ordered, 0.25), "q3": quantile(ordered, 0.75)}
+
+
+def read_benchmarks(path):
+    """{name: {counter: summary}} over the repetitions (aggregate rows are ignored)."""
+    with open(path) as f:
+        data = json.load(f)
+    samples = {}
+    for b in data["benchmarks"]:
+        if b.get("run_type", "iteration") != "iteration":
+            continue
+        name = b.get("run_name", b["name"])
+        for counter in ("ns_per_step", "ns_per_ray", "entries_per_ray"):
+            if counter in b:
+                samples.setdefault(name, {}).setdefault(counter, []).append(b[counter])
+    figures = {name: {c: summary(v) for c, v in counters.items()} for name, counters in samples.items()}
+    return data.get("context", {}), figures
+
+
+def read_errors(path):
+    with open(path) as f:
+        data = json.load(f)
+    table = {(r["implementation"], r["convention"], r["precision"], r["ray_set"]): r
+             for r in data["results"]}
+    return data, table
+
+
+def step_name(implementation, convention, precision, ray_set):
+    return f"step/{implementation}/{convention}/{precision}/{ray_set}"
+
+
+def setup_name(implementation, convention, precision):
+    return f"setup/{implementation}/{convention}/{precision}/short"
+
+
+def percent(count, total):
+    return 100.0 * count / total if total else 0.0
+
+
+def format_percent(count, total):
+    if count == 0:
+        return "0"
+    value = percent(count, total)
+    return f"{value:.2g}" if value < 10 else f"{value:.0f}"
+
+
+def format_ulps(value):
+    return str(value) if value < 10**6 else f"{value:.1e}"
+
+
+def format_ns(value):
+    return f"{value:.3g}" if value < 100 else f"{value:.0f}"
+
+
+class Report:
+    def __init__(self, context, times, errors_data, errors, compiler):
+        self.context = context
+        self.times = times
+        self.errors_data = errors_data
+        self.errors = errors
+        self.compiler = compiler
+        self.targets = []
+
+    def step(self, implementation, convention, precision, ray_set, counter="ns_per_step"):
+        figures = self.times.get(step_name(implementation, convention, precision, ray_set))
+        return figures[counter]["median"] if figures else float("nan")
+
+    def setup(self, implementation, convention, precision):
+        figures = self.times.get(setup_name(implementation, convention, precision))
+        return figures["ns_per_ray"]["median"] if figures else float("nan")
+
+    def target(self, text, measured, met):
+        self.targets.append({"target": text, "measured": measured, "met": bool(met)})
+
+    def evaluate_targets(self):
+        vdb = self.step(*BASELINE, "long")
+        nano_float = self.step("nanovdb-dda", "node", "float", "long")
+        exact = self.step("celldda-exact", "cell", "double", "long")
+        ratio = exact / vdb
+        self.target("exact, cell, double, long: <= 0.6x OpenVDB math::DDA<double> per step",
+                    f"{ratio:.2f}x ({format_ns(exact)} ns vs {format_ns(vdb)} ns)", ratio <= 0.6)
+        ratio = exact / nano_float
+        self.target("exact, cell, double, long: <= 1.5x NanoVDB DDA<float> per step",
+                    f"{ratio:.2f}x ({format_ns(exact)} ns vs {format_ns(nano_float)} ns)",
+                    ratio <= 1.5)
+        differing = [(k, r["differs"]) for k, r in self.errors.items()
+                     if k[0] == "celldda-exact" and r["differs"] > 0]
+        total = sum(r["rays"] for k, r in self.errors.items() if k[0] == "celldda-exact")
+        self.target("exact: zero differences from the oracle on every ray set "
+                    "(both conventions, both precisions, zero-length entries included)",
+                    f"{sum(d for _, d in differing)} differing rays of {total}"
+                    + ("" if not differing else " in " + ", ".join("/".join(k[1:]) for k, _ in differing)),
+                    not differing)
+        fastest = min(CELLDDA_MODES, key=lambda m: self.step(m, "cell", "double", "long"))
+        best = self.step(fastest, "cell", "double", "long")
+        ratio = best / nano_float
+        self.target("fastest celldda mode (cell, double, long): <= 1.0x NanoVDB DDA<float> per step",
+                    f"{fastest}: {ratio:.2f}x ({format_ns(best)} ns vs {format_ns(nano_float)} ns)",
+                    ratio <= 1.0)
+        gaps = []
+        for mode in CELLDDA_MODES:
+            for precision in PRECISIONS:
+                cell = self.step(mode, "cell", precision, "long")
+                node = self.step(mode, "node", precision, "long")
+                gaps.append((abs(cell / node - 1), mode, precision, cell / node))
+        worst = max(gaps)
+        self.target("cell vs node in the same celldda mode and precision (long): within 2%",
+                    f"worst {worst[1]} {worst[2]}: cell/node = {worst[3]:.3f} ("
+                    + ", ".join(f"{m.split('-')[1]} {p} {r:.3f}" for _, m, p, r in sorted(gaps, key=lambda g: (g[1], g[2])))
+                    + ")", worst[0] <= 0.02)
+        exact_setup = self.setup("celldda-exact", "cell", "double")
+        vdb_setup = self.setup(*BASELINE)
+        ratio = exact_setup / vdb_setup
+        self.target("short rays: celldda exact set-up (cell, double) <= 1.5x OpenVDB's init "
+                    "(math::Ray + DDA::init, node, double)",
+                    f"{ratio:.2f}x ({format_ns(exact_setup)} ns vs {format_ns(vdb_setup)} ns a ray)",
+                    ratio <= 1.5)
+
+    def targets_table(self):
+        lines = ["| target | measured | |", "| --- | --- | --- |"]
+        for t in self.targets:
+            lines.append(f"| {t['target']} | {t['measured']} | {'met' if t['met'] else '**missed**'} |")
+        return lines
+
+    def main_table(self):
+        lines = ["| benchmark | ns/step median | spread min–max (IQR) | vs OpenVDB | ns/ray | entries/ray "
+                 "| differs % | differs, ignoring 0-length % | missing % | spurious % | cut % "
+                 "| median ulps | worst ulps |",
+                 "| --- | ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
+        for ray_set in RAY_SETS:
+            baseline = self.step(*BASELINE, ray_set)
+            for implementation in IMPLEMENTATIONS:
+                for precision in PRECISIONS:
+                    for convention in CONVENTIONS:
+                        name = step_name(implementation, convention, precision, ray_set)
+                        t = self.times.get(name)
+                        e = self.errors.get((implementation, convention, precision, ray_set))
+                        if t is None or e is None:
+                            continue
+                        s = t["ns_per_step"]
+                        n = e["rays"]
+                        lines.append(
+                            f"| `{name}` | {format_ns(s['median'])} | {format_ns(s['min'])}–{format_ns(s['max'])} "
+                            f"({format_ns(s['q1'])}–{format_ns(s['q3'])}) | {s['median'] / baseline:.2f} "
+                            f"| {format_ns(t['ns_per_ray']['median'])} | {t['entries_per_ray']['median']:.1f} "
+                            f"| {format_percent(e['differs'], n)} | {format_percent(e['differs_ignoring_zero_length'], n)} "
+                            f"| {format_percent(e['missing'], n)} | {format_percent(e['spurious'], n)} "
+                            f"| {format_percent(e['truncated'] + e['rejected'], n)} "
+                            f"| {format_ulps(e['median_ulps'])} | {format_ulps(e['worst_ulps'])} |")
+        return lines
+
+    def setup_table(self):
+        baseline = self.setup(*BASELINE)
+        lines = ["| benchmark | ns/ray median | spread min–max | vs OpenVDB init |", "| --- | ---: | --- | ---: |"]
+        for implementation in IMPLEMENTATIONS:
+            for precision in PRECISIONS:
+                for convention in CONVENTIONS:
+                    name = setup_name(implementation, convention, precision)
+                    t = self.times.get(name)
+                    if t is None:
+                        continue
+                    s = t["ns_per_ray"]
+                    lines.append(f"| `{name}` | {format_ns(s['median'])} | {format_ns(s['min'])}–{format_ns(s['max'])} "
+                                 f"| {s['median'] / baseline:.2f} |")
+        return lines
+
+    def fallback_table(self):
+        lines = ["| convention / precision / ray set | rays with a fallback | roundings: fallbacks | "
+                 "ties checked: fallbacks | locations: fallbacks |", "| --- | ---: | ---: | ---: | ---: |"]
+        for ray_set in RAY_SETS:
+            for precision in PRECISIONS:
+                for convention in CONVENTIONS:
+                    e = self.errors.get(("celldda-exact", convention, precision, ray_set))
+                    if e is None:
+                        continue
+                    p = e["path_counts"]
+                    lines.append(
+                        f"| {convention} / {precision} / {ray_set} | {e['rays_with_fallback']} of {e['rays']} "
+                        f"| {p['roundings']}: {p['rounding_fallbacks']} | {p['tie_checks']}: {p['tie_fallbacks']} "
+                        f"| {p['locations']}: {p['location_fallbacks']} |")
+        return lines
+
+    def plot_points(self):
+        """One point per implementation and precision: x = ns/step (cell, long), y = share of
+        hard rays (cell) whose list differs."""
+        points = []
+        for precision in PRECISIONS:
+            for implementation in IMPLEMENTATIONS:
+                e = self.errors.get((implementation, "cell", precision, "hard"))
+                x = self.step(implementation, "cell", precision, "long")
+                if e is None or math.isnan(x):
+                    continue
+                points.append({"implementation": implementation, "precision": precision,
+                               "ns_per_step": x, "differs": e["differs"], "rays": e["rays"]})
+        return points
+
+
+def write_plot(points, out_dir):
+    data_path = os.path.join(out_dir, "time-vs-error.dat")
+    # On a log scale a zero cannot be drawn: it goes at half of one ray's share, labelled "0".
+    floor = min(50.0 / p["rays"] for p in points)
+    with open(data_path, "w") as f:
+        for precision in PRECISIONS:
+            f.write(f"# {precision}\n")
+            for p in points:
+                if p["precision"] != precision:
+                    continue
+                share = percent(p["differs"], p["rays"])
+                label = f"{p['implementation']} {precision}" + (" (0)" if share == 0 else "")
+                f.write(f"{p['ns_per_step']:.6g} {max(share, floor):.6g} \"{label}\"\n")
+            f.write("\n\n")
+    script = f"""
+set terminal pngcairo size 1100,700 noenhanced font ",10"
+set output "{os.path.join(out_dir, 'time-vs-error.png')}"
+set title "Time per step (cell convention, long rays) against error (cell convention, hard rays)"
+set xlabel "time per step, ns (median of repetitions)"
+set ylabel "hard rays whose cell list differs from the exact one, % (log)"
+set logscale y
+set yrange [{floor / 2:.6g}:200]
+set grid
+set key top right
+plot "{data_path}" index 0 using 1:2 with points pt 7 ps 1.5 title "double", \\
+     "" index 0 using 1:2:3 with labels offset 0,1 notitle, \\
+     "" index 1 using 1:2 with points pt 9 ps 1.5 title "float", \\
+     "" index 1 using 1:2:3 with labels offset 0,-1 notitle
+"""
+    subprocess.run(["gnuplot"], input=script, text=True, check=True)
+
+
+def compare_table(report, label, other_times):
+    lines = [f"Per-step medians on the long rays, this build ({report.compiler}) beside {label}, "
+             "each measured in its own run (ratios within a column are same-run):", "",
+             f"| benchmark | {report.compiler} ns/step | {label} ns/step | {label} / {report.compiler} |",
+             "| --- | ---: | ---: | ---: |"]
+    for implementation in IMPLEMENTATIONS:
+        for precision in PRECISIONS:
+            for convention in CONVENTIONS:
+                name = step_name(implementation, convention, precision, "long")
+                if name not in report.times or name not in other_times:
+                    continue
+                a = report.times[name]["ns_per_step"]["median"]
+                b = other_times[name]["ns_per_step"]["median"]
+                lines.append(f"| `{name}` | {format_ns(a)} | {format_ns(b)} | {b / a:.2f} |")
+    return lines
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--benchmarks", required=True)
+    parser.add_argument("--errors", required=True)
+    parser.add_argument("--out", required=True)
+    parser.add_argument("--compiler", required=True)
+    parser.add_argument("--compare", action="append", default=[], metavar="LABEL=BENCHMARKS.json")
+    args = parser.parse_args()
+
+    context, times = read_benchmarks(args.benchmarks)
+    errors_data, errors = read_errors(args.errors)
+    report = Report(context, times, errors_data, errors, args.compiler)
+    report.evaluate_targets()
+    comparisons = []
+    for item in args.compare:
+        label, path = item.split("=", 1)
+        comparisons.append((label, read_benchmarks(path)[1]))
+
+    os.makedirs(args.out, exist_ok=True)
+    points = report.plot_points()
+    write_plot(points, args.out)
+
+    repetitions = max(len(f["ns_per_step"]["repetitions"]) for f in times.values() if "ns_per_step" in f)
+    md = [
+        "# celldda benchmark report", "",
+        f"Compiler: {args.compiler}. Host: {context.get('host_name', '?')}, {context.get('num_cpus', '?')} CPUs "
+        f"at {context.get('mhz_per_cpu', '?')} MHz, load average {context.get('load_avg', '?')} at the start. "
+        f"Seed {errors_data['seed']} (ray counts {errors_data['ray_counts']}"
+        f"{', quick run' if errors_data['quick'] else ''}), cap {errors_data['max_entries']} entries a ray. "
+        f"Times: CPU time, median of {repetitions} repetitions (spread: min–max and interquartile range); "
+        "ratios against `step/openvdb-dda/node/double/<same ray set>` from the same run. The machine is "
+        "shared: compare ratios, not absolute times.", "",
+        "## Targets", "", *report.targets_table(), "",
+        "## Time and error, every implementation", "",
+        "Implementations: `celldda-exact|fast|seed` are celldda::trace() in each mode; `openvdb-dda` is "
+        "`openvdb::math::DDA<math::Ray<T>, 0>`, `nanovdb-dda` is `nanovdb::DDA<Ray<T>, Coord, 1>`, "
+        "`nanovdb-hdda` is `nanovdb::HDDA<Ray<T>, Coord>` at dim 1; in cell convention the baselines "
+        "trace the origin + 1/2 (added in T) in nodes, as the seed's recipe goes. Their stepping becomes "
+        "entries the way a user writes it: first voxel entered at t0, each step's time() the exit of one "
+        "voxel and the entry of the next, the last voxel left at t1.", "",
+        "Errors (measured once against the exact oracle, untimed; shares of rays): *differs*: the list of "
+        "cells, zero-length entries included, is not the exact one; *ignoring 0-length*: the same without "
+        "the exact list's zero-length entries, the implementation's entries of those cells, and its own "
+        "zero-length entries of cells the exact list lacks; *missing*: a cell the exact traversal holds for "
+        "a positive length is not listed; *spurious*: a listed cell is not in the exact list; *cut*: "
+        "truncated at the cap or rejected; *ulps*: a ray's time error is its worst entry's distance, in ulps "
+        "of the ray's precision, from the correctly rounded exact t_enter and t_exit (entries of cells in "
+        "the exact list); median ray and worst ray.", "",
+        *report.main_table(), "",
+        "## Set-up alone (short rays)", "",
+        "celldda: validation (exact start and end cells) and the iterator's constructor; OpenVDB and "
+        "NanoVDB: the Ray (inverse direction) and the DDA's init.", "",
+        *report.setup_table(), "",
+        "## Exact mode's fallbacks", "",
+        "From `TraceResult::path_counts`: decisions taken, and how many needed the exact accumulator.", "",
+        *report.fallback_table(), "",
+        "## Time against error", "",
+        "![time per step against error](time-vs-error.png)", "",
+        "x: ns per step, cell convention, long rays; y: share of hard rays (cell convention) whose list "
+        "differs, log scale; a share of zero is drawn at the bottom edge and labelled (0).", "",
+    ]
+    for label, other in comparisons:
+        md += [f"## {label} beside {args.compiler}", "", *compare_table(report, label, other), ""]
+    with open(os.path.join(args.out, "report.md"), "w") as f:
+        f.write("\n".join(md))
+    with open(os.path.join(args.out, "figures.json"), "w") as f:
+        json.dump({"compiler": args.compiler, "context": context, "times": times,
+                   "errors": errors_data, "targets": report.targets, "plot": points,
+                   "comparisons": {label: other for label, other in comparisons}}, f, indent=1)
+    for t in report.targets:
+        print(f"{'met   ' if t['met'] else 'MISSED'} {t['target']}: {t['measured']}")
+
+
+if __name__ == "__main__":
+    main()
