@@ -27,6 +27,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "celldda/exact/ieee.hpp"
 #include "celldda/ray.hpp"
 #include "celldda/validate.hpp"
 
@@ -147,7 +148,7 @@ class RunLengthDDA {
     return result;
   }
 
-  void advance(int a) {
+  CELLDDA_HOT_INLINE void advance(int a) {
     Axis& axis = axis_[a];
     current_[a] += axis.index_step;
     axis.next = axis.following;

@@ -71,7 +71,7 @@ namespace detail {
 /// ulp(q0) <= 2 ulp(s)). FastTwoSum gives z = q0 + c - s exactly; s = RN(n / d) when
 /// |z| < (1/2 - 2^-48) ulp(s), since then n / d - s = z + error stays inside the half gaps
 /// around s. Not for s a power of two, whose lower gap is half as wide, nor outside
-/// |n.hi|, |q0| in [2^-960, 2^1020], where r, c and ulp(s) could underflow or overflow.
+/// |n.hi|, |q0| in [2^-960, 2^1021), where r, c and ulp(s) could underflow or overflow.
 /// The test fails with a probability near 2^-47; a NaN or inf from 1/d fails it too.
 CELLDDA_HOT_INLINE double round_quotient_corrected(TwoTerm n, double d, double inverse_d, double q0) {
   const double r = std::fma(-q0, d, n.hi);
@@ -82,9 +82,11 @@ CELLDDA_HOT_INLINE double round_quotient_corrected(TwoTerm n, double d, double i
   constexpr std::uint64_t fraction_bits = 0x000fffffffffffffu;
   const std::uint64_t s_bits = to_bits(s);
   const double ulp_s = from_bits<double>((s_bits & exponent_bits) - (std::uint64_t{52} << 52));
-  const double magnitude_n = std::fabs(n.hi), magnitude_q = std::fabs(q0);
-  const bool in_range = magnitude_n >= 0x1p-960 && magnitude_n <= 0x1p1020 &&
-                        magnitude_q >= 0x1p-960 && magnitude_q <= 0x1p1020;
+  // |n.hi| and |q0| in [2^-960, 2^1021): biased exponents 63 .. 2043, one unsigned compare each.
+  const auto exponent_in_range = [](double x) {
+    return ((to_bits(x) >> 52 & 0x7ff) - 63u) < 2044u - 63u;
+  };
+  const bool in_range = exponent_in_range(n.hi) && exponent_in_range(q0);
   const bool proven = std::fabs(z) < ulp_s * (0.5 - 0x1p-48) && (s_bits & fraction_bits) != 0;
   return in_range && proven ? s : 0;
 }
