@@ -36,9 +36,9 @@ constexpr const char* ray_set_name(RaySet set) {
 /// The seed used when none is given; every report prints the seed it used.
 inline constexpr std::uint64_t default_seed = 20240605;
 
-/// The cap every implementation runs under: above every exact list in these sets (the
-/// longest hard rays have about 1.7 * 10^4 entries), and a bound on the baselines, which need
-/// not stop by themselves.
+/// The cap every implementation runs under: above every exact list in these sets (usable()
+/// keeps each ray below 2 * 10^4 crossings), and a bound on the baselines, which need not
+/// stop by themselves.
 inline constexpr std::uint64_t max_entries = std::uint64_t{1} << 16;
 
 /// How many rays a set holds; `quick` is a smaller set for a fast check.
@@ -165,12 +165,14 @@ class HardRays {
     return with(near_lattice_origin(), random_direction(), t0, t0 + length(64));
   }
 
-  // Up to 2^30 (in float, a lattice offset that large is already rounded away).
+  // Up to 2^30, on or a few ulps (of that magnitude) off a boundary; in float a half-integer
+  // that large is already rounded to an integer.
   Ray<T> huge_coordinates() {
     std::array<T, 3> origin{};
     for (T& c : origin) {
       const double sign = random_.chance(0.5) ? 1 : -1;
-      c = static_cast<T>(sign * std::ldexp(1.0, random_.integer(20, 30)) + static_cast<double>(near_lattice()));
+      c = static_cast<T>(sign * std::ldexp(1.0, random_.integer(20, 30)) + static_cast<double>(lattice()));
+      if (random_.chance(0.7)) c = nudged(c, random_.integer(1, 3) * (random_.chance(0.5) ? 1 : -1));
     }
     const std::array<T, 3> d = random_.chance(0.5) ? small_integer_direction() : random_direction();
     return with(origin, d, 0, length(100));

@@ -238,6 +238,7 @@ def write_plot(points, out_dir):
     data_path = os.path.join(out_dir, "time-vs-error.dat")
     # On a log scale a zero cannot be drawn: it goes at half of one ray's share, labelled "0".
     floor = min(50.0 / p["rays"] for p in points)
+    max_x = max(p["ns_per_step"] for p in points)
     with open(data_path, "w") as f:
         for precision in PRECISIONS:
             f.write(f"# {precision}\n")
@@ -255,22 +256,31 @@ set title "Time per step (cell convention, long rays) against error (cell conven
 set xlabel "time per step, ns (median of repetitions)"
 set ylabel "hard rays whose cell list differs from the exact one, % (log)"
 set logscale y
-set yrange [{floor / 2:.6g}:200]
+set yrange [{floor / 2:.6g}:400]
+set xrange [0:{max_x * 1.4:.6g}]
 set grid
-set key top right
+set key top left
 plot "{data_path}" index 0 using 1:2 with points pt 7 ps 1.5 title "double", \\
-     "" index 0 using 1:2:3 with labels offset 0,1 notitle, \\
+     "" index 0 using 1:2:3 with labels left offset 1,0.7 rotate by 25 notitle, \\
      "" index 1 using 1:2 with points pt 9 ps 1.5 title "float", \\
-     "" index 1 using 1:2:3 with labels offset 0,-1 notitle
+     "" index 1 using 1:2:3 with labels left offset 1,-0.7 rotate by -25 notitle
 """
     subprocess.run(["gnuplot"], input=script, text=True, check=True)
 
 
 def compare_table(report, label, other_times):
-    lines = [f"Per-step medians on the long rays, this build ({report.compiler}) beside {label}, "
-             "each measured in its own run (ratios within a column are same-run):", "",
-             f"| benchmark | {report.compiler} ns/step | {label} ns/step | {label} / {report.compiler} |",
-             "| --- | ---: | ---: | ---: |"]
+    """Per-step medians on the long rays beside another build's; each build's ratio to OpenVDB
+    comes from its own run, the only figures of the two that are safely comparable."""
+    lines = [f"The other build ran at another time on this shared machine: compare the ratios to "
+             f"`{step_name(*BASELINE, 'long')}`, each from its own run.", "",
+             f"| benchmark | {report.compiler} ns/step | vs OpenVDB | {label} ns/step | vs OpenVDB "
+             f"| {label} / {report.compiler} |",
+             "| --- | ---: | ---: | ---: | ---: | ---: |"]
+    baseline = step_name(*BASELINE, "long")
+    if baseline not in report.times or baseline not in other_times:
+        return lines[:1]
+    this_base = report.times[baseline]["ns_per_step"]["median"]
+    other_base = other_times[baseline]["ns_per_step"]["median"]
     for implementation in IMPLEMENTATIONS:
         for precision in PRECISIONS:
             for convention in CONVENTIONS:
@@ -279,7 +289,8 @@ def compare_table(report, label, other_times):
                     continue
                 a = report.times[name]["ns_per_step"]["median"]
                 b = other_times[name]["ns_per_step"]["median"]
-                lines.append(f"| `{name}` | {format_ns(a)} | {format_ns(b)} | {b / a:.2f} |")
+                lines.append(f"| `{name}` | {format_ns(a)} | {a / this_base:.2f} | {format_ns(b)} "
+                             f"| {b / other_base:.2f} | {b / a:.2f} |")
     return lines
 
 

@@ -27,4 +27,4 @@ celldda_build_packages=(g++ cmake ninja-build libgtest-dev libcgal-dev libgmp-de
 celldda_fuzz_packages=(clang libclang-rt-14-dev)
 # The benchmarks, their OpenVDB and NanoVDB baselines and the report's plot.
 celldda_bench_packages=(libbenchmark-dev libopenvdb-dev libnanovdb-dev libtbb-dev
-  libboost-iostreams-dev gnuplot-nox)
+  libboost-iostreams-dev gnuplot-nox python3)

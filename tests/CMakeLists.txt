@@ -19,3 +19,6 @@ if(CELLDDA_BUILD_TOOLS)
   add_subdirectory(tool)
 endif()
 add_subdirectory(package)
+
+# Zero heap allocations per step, in every mode (bench/allocation_test.cpp).
+include(${PROJECT_SOURCE_DIR}/bench/allocation_test.cmake)

@@ -84,7 +84,14 @@ class RunLengthDDA {
       return true;
     }
     if (finished_) return false;
-    const T t = std::min(std::min(axis_[0].next.time, axis_[1].next.time), axis_[2].next.time);
+    // One axis strictly first: the common step. Branches on which axis (predicted, so the
+    // next step's work starts before this one's comparisons resolve) and constant indices
+    // (so each axis's state can stay in registers).
+    const T n0 = axis_[0].next.time, n1 = axis_[1].next.time, n2 = axis_[2].next.time;
+    if (n0 < n1 && n0 < n2) return step_alone<0>(entry, n0);
+    if (n1 < n0 && n1 < n2) return step_alone<1>(entry, n1);
+    if (n2 < n0 && n2 < n1) return step_alone<2>(entry, n2);
+    const T t = std::min(std::min(n0, n1), n2);
     if (t == never) {
       entry = {coordinates(current_), enter_, t1_};
       finished_ = true;
@@ -94,11 +101,6 @@ class RunLengthDDA {
                           (axis_[2].next.time == t) << 2;
     entry = {coordinates(current_), enter_, t};
     enter_ = t;
-    if ((at_t & (at_t - 1)) == 0) {  // one axis: the common step, without a branch on which
-      static constexpr int axis_of_bit[5] = {0, 0, 1, 0, 2};
-      advance(axis_of_bit[at_t]);
-      return true;
-    }
     // Rounded times tie: decide which crossings are truly first, then step them together.
     const unsigned crossing = earliest(at_t);
     const unsigned plus = crossing & positive_axes_;
@@ -146,6 +148,14 @@ class RunLengthDDA {
       }
     }
     return result;
+  }
+
+  template <int a>
+  CELLDDA_HOT_INLINE bool step_alone(Entry<T>& entry, T t) {
+    entry = {coordinates(current_), enter_, t};
+    enter_ = t;
+    advance(a);
+    return true;
   }
 
   CELLDDA_HOT_INLINE void advance(int a) {

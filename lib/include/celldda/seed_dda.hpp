@@ -2,7 +2,7 @@
 // the correctness report compare against. In cell convention the origin is offset by +1/2 in
 // the ray's precision (which rounds: contract section 3), then OpenVDB's math::DDA runs on
 // nodes exactly as it is written: tMax += tDelta accumulated in T, the step axis from
-// MinIndex's comparison table, so ties are broken by axis order, not by the contract.
+// MinIndex's comparisons, so ties are broken by axis order, not by the contract.
 //
 // What it gets wrong: start cells near boundaries, drift of thousands of ulps on long rays,
 // ties (a sliver entry on one axis order instead of a zero-length entry or a diagonal jump),
@@ -56,7 +56,18 @@ class SeedDDA {
   /// The next entry; false once the accumulated time passed t1.
   bool next(Entry<T>& entry) {
     if (finished_) return false;
-    const int axis = min_index();
+    // A branch on the axis (predicted) with constant indices after it, as NanoVDB's DDA does:
+    // the next step need not wait for this one's comparisons.
+    switch (min_index()) {
+      case 0: return step<0>(entry);
+      case 1: return step<1>(entry);
+      default: return step<2>(entry);
+    }
+  }
+
+ private:
+  template <int axis>
+  bool step(Entry<T>& entry) {
     const T t = next_[axis];
     if (!(t <= t1_)) {  // NaN from 0 * inf in the recipe stops here too
       entry = {coordinates(), enter_, t1_};
@@ -70,13 +81,14 @@ class SeedDDA {
     return true;
   }
 
- private:
-  // OpenVDB's math::MinIndex: the axis of the least next time from a table of comparisons.
+  // OpenVDB's math::MinIndex (10.0, Math.h): the last axis of the least next time. A NaN
+  // (0 * inf, where an axis of subnormal direction starts on a boundary) loses every
+  // comparison, so it is picked only as axis 0, as in OpenVDB.
   int min_index() const {
-    static constexpr int table[8] = {2, 1, 9, 1, 2, 9, 0, 0};  // 9: impossible keys
-    const int key = (next_[0] < next_[1]) << 2 | (next_[0] < next_[2]) << 1 | (next_[1] < next_[2]);
-    const int axis = table[key];
-    return axis == 9 ? 0 : axis;  // NaN comparisons can form the impossible keys
+    int axis = 0;
+    for (int i = 1; i < 3; ++i)
+      if (next_[i] <= next_[axis]) axis = i;
+    return axis;
   }
 
   // Drift can carry the seed outside int32 on a long ray; it is then wrong, not undefined.
