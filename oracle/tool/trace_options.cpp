@@ -68,8 +68,8 @@ bool apply_option(const std::string& name, const std::string& value, TraceOption
     options.grid.level = static_cast<unsigned>(*level);
   } else {  // --max-cells
     const auto cap = parse_count(value);
-    if (!cap) {
-      error = "--max-cells must be a non-negative integer, not '" + value + "'";
+    if (!cap || *cap == 0) {  // as `celldda trace`: a cap of 0 could only cut every ray
+      error = "--max-cells must be a positive integer, not '" + value + "'";
       return false;
     }
     options.max_cells = static_cast<std::size_t>(*cap);
