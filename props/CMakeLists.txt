@@ -11,9 +11,9 @@ endif()
 add_executable(celldda_props
   main.cpp
   difference.cpp
+  exact_checks.cpp
   generators.cpp
   oracle_list.cpp
-  transition_times.cpp
   approximate_modes_prop.cpp
   block_level_prop.cpp
   contiguity_prop.cpp

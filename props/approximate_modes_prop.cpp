@@ -8,11 +8,11 @@
 #include <string>
 
 #include "difference.hpp"
+#include "exact_checks.hpp"
 #include "generators.hpp"
 #include "grids.hpp"
 #include "oracle_list.hpp"
 #include "require.hpp"
-#include "transition_times.hpp"
 
 namespace celldda::props {
 namespace {
@@ -29,10 +29,13 @@ void count_differences(Mode mode) {
 }
 
 template <class T>
-std::string fast_promise_problem(const Ray<T>& ray, Grid grid, const List<T>& got, const List<T>& expected) {
+std::string fast_promise_problem(const Ray<T>& ray, Grid grid, const List<T>& got,
+                                 const List<T>& expected) {
   if (got.error != expected.error) return "the modes reject differently";
-  if (got.entries.empty() || got.entries.front().ijk != expected.entries.front().ijk) return "a wrong start cell";
-  if (!got.truncated && !expected.truncated && got.entries.back().ijk != expected.entries.back().ijk)
+  if (got.entries.empty() || got.entries.front().ijk != expected.entries.front().ijk)
+    return "a wrong start cell";
+  if (!got.truncated && !expected.truncated &&
+      got.entries.back().ijk != expected.entries.back().ijk)
     return "a wrong end cell";
   for (std::size_t i = 0; i + 1 < got.entries.size(); ++i)
     if (!transition(ray, grid, got.entries[i].ijk, got.entries[i + 1].ijk))
@@ -46,7 +49,8 @@ void fast_mode_keeps_its_promises() {
   const Grid grid = *props::grid();
   const List<T> expected = oracle_list(ray, grid);
   RC_PRE(expected.error == RayError::none);
-  require_no_problem(grid, fast_promise_problem(ray, grid, library_list(ray, grid, Mode::fast), expected));
+  require_no_problem(
+      grid, fast_promise_problem(ray, grid, library_list(ray, grid, Mode::fast), expected));
 }
 
 RC_GTEST_PROP(ApproximateModes, SeedDouble, ()) { count_differences<double>(Mode::seed); }

@@ -27,9 +27,12 @@ template <class T>
 List<T> merged_into_blocks(const List<T>& voxels, unsigned level) {
   List<T> blocks{voxels.error, voxels.truncated, {}};
   for (const Entry<T>& e : voxels.entries) {
-    const Index3 origin{block_origin(e.ijk[0], level), block_origin(e.ijk[1], level), block_origin(e.ijk[2], level)};
-    if (!blocks.entries.empty() && blocks.entries.back().ijk == origin) blocks.entries.back().t_exit = e.t_exit;
-    else blocks.entries.push_back({origin, e.t_enter, e.t_exit});
+    const Index3 origin{block_origin(e.ijk[0], level), block_origin(e.ijk[1], level),
+                        block_origin(e.ijk[2], level)};
+    if (!blocks.entries.empty() && blocks.entries.back().ijk == origin)
+      blocks.entries.back().t_exit = e.t_exit;
+    else
+      blocks.entries.push_back({origin, e.t_enter, e.t_exit});
   }
   return blocks;
 }
@@ -38,11 +41,13 @@ template <class T>
 void block_list_is_merged_voxel_list() {
   const Ray<T> ray = *any_ray<T>();
   const Convention convention = *rc::gen::element(Convention::cell, Convention::node);
-  const unsigned level = static_cast<unsigned>(*rc::gen::oneOf(rc::gen::element(1, 2, 3, 7, 12), rc::gen::inRange(1, 32)));
+  const unsigned level = static_cast<unsigned>(
+      *rc::gen::oneOf(rc::gen::element(1, 2, 3, 7, 12), rc::gen::inRange(1, 32)));
   const List<T> voxels = library_list(ray, Grid{convention, 0}, Mode::exact, voxel_cap);
   RC_PRE(!voxels.truncated);
   const Grid grid{convention, level};
-  require_no_problem(grid, first_difference(library_list(ray, grid, Mode::exact, voxel_cap), merged_into_blocks(voxels, level)));
+  require_no_problem(grid, first_difference(library_list(ray, grid, Mode::exact, voxel_cap),
+                                            merged_into_blocks(voxels, level)));
 }
 
 RC_GTEST_PROP(BlockLevel, Double, ()) { block_list_is_merged_voxel_list<double>(); }

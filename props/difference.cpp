@@ -70,10 +70,12 @@ std::vector<std::string> classify_difference(const List<T>& got, const List<T>& 
   if (got.truncated != expected.truncated) tags.push_back("truncation differs");
 
   std::set<Index3> got_all = cells_of(got, true), expected_all = cells_of(expected, true);
-  const std::set<Index3> got_positive = cells_of(got, false), expected_positive = cells_of(expected, false);
+  const std::set<Index3> got_positive = cells_of(got, false),
+                         expected_positive = cells_of(expected, false);
   got_all.insert(got_positive.begin(), got_positive.end());
   expected_all.insert(expected_positive.begin(), expected_positive.end());
-  const std::vector<Index3> got_sequence = positive_cells(got), expected_sequence = positive_cells(expected);
+  const std::vector<Index3> got_sequence = positive_cells(got),
+                            expected_sequence = positive_cells(expected);
   const bool missing = !contains_all(got_all, expected_sequence);
   const bool spurious = !contains_all(expected_all, got_sequence);
   if (missing) tags.push_back("missing cell");
@@ -93,7 +95,9 @@ std::vector<std::string> classify_difference(const List<T>& got, const List<T>& 
   return tags;
 }
 
-template std::vector<std::string> classify_difference<float>(const List<float>&, const List<float>&);
-template std::vector<std::string> classify_difference<double>(const List<double>&, const List<double>&);
+template std::vector<std::string> classify_difference<float>(const List<float>&,
+                                                             const List<float>&);
+template std::vector<std::string> classify_difference<double>(const List<double>&,
+                                                              const List<double>&);
 
 }  // namespace celldda::props

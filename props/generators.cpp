@@ -50,7 +50,8 @@ rc::Gen<T> start_time() {
 rc::Gen<double> short_length() {
   return rc::gen::weightedOneOf<double>({
       {3, rc::gen::map(any_in(0, 256), [](std::int64_t k) { return static_cast<double>(k) / 8; })},
-      {2, rc::gen::map(any_in(0, std::int64_t{1} << 52), [](std::int64_t k) { return std::ldexp(double(k), -47); })},
+      {2, rc::gen::map(any_in(0, std::int64_t{1} << 52),
+                       [](std::int64_t k) { return std::ldexp(double(k), -47); })},
   });
 }
 
@@ -61,7 +62,9 @@ rc::Gen<Range<T>> short_range() {
 
 template <class T>
 rc::Gen<std::array<T, 3>> three(rc::Gen<T> component) {
-  return rc::gen::exec([component] { return std::array<T, 3>{*component, *component, *component}; });
+  return rc::gen::exec([component] {
+    return std::array<T, 3>{*component, *component, *component};
+  });
 }
 
 template <class T>
@@ -79,7 +82,8 @@ rc::Gen<std::int64_t> small_integer(std::int64_t limit) {
 
 template <class T>
 rc::Gen<T> integer_or_half(int limit) {
-  return rc::gen::map(small_integer(2 * limit), [](std::int64_t k) { return static_cast<T>(k) / 2; });
+  return rc::gen::map(small_integer(2 * limit),
+                      [](std::int64_t k) { return static_cast<T>(k) / 2; });
 }
 
 template <class T>
@@ -88,7 +92,8 @@ rc::Gen<T> beside_integer_or_half(int limit) {
     T value = *integer_or_half<T>(limit);
     const T toward = *either_sign() > 0 ? std::numeric_limits<T>::infinity()
                                         : -std::numeric_limits<T>::infinity();
-    for (std::int64_t steps = *any_in(1, 4); steps > 0; --steps) value = std::nextafter(value, toward);
+    for (std::int64_t steps = *any_in(1, 4); steps > 0; --steps)
+      value = std::nextafter(value, toward);
     return value;
   });
 }
@@ -100,7 +105,8 @@ rc::Gen<T> huge_coordinate() {
     const double base = std::ldexp(1.0, exponent);
     // Exact in double: below 2^31 with at most 52 fraction bits below 2^exponent.
     const double offset = *rc::gen::oneOf(
-        rc::gen::map(any_in(0, (std::int64_t{1} << (exponent + 1)) - 1), [](std::int64_t k) { return static_cast<double>(k) / 2; }),
+        rc::gen::map(any_in(0, (std::int64_t{1} << (exponent + 1)) - 1),
+                     [](std::int64_t k) { return static_cast<double>(k) / 2; }),
         rc::gen::map(any_in(0, (std::int64_t{1} << 52) - 1),
                      [base](std::int64_t k) { return std::ldexp(double(k), -52) * base; }));
     return static_cast<T>(*either_sign() * (base + offset));
@@ -109,8 +115,9 @@ rc::Gen<T> huge_coordinate() {
 
 template <class T>
 rc::Gen<T> uniform_value(double limit) {
-  return rc::gen::map(small_integer(std::int64_t{1} << 52),
-                      [limit](std::int64_t k) { return static_cast<T>(std::ldexp(double(k), -52) * limit); });
+  return rc::gen::map(small_integer(std::int64_t{1} << 52), [limit](std::int64_t k) {
+    return static_cast<T>(std::ldexp(double(k), -52) * limit);
+  });
 }
 
 template <class T>
@@ -122,8 +129,9 @@ template <class T>
 rc::Gen<T> tiny_component() {
   return rc::gen::exec([] {
     constexpr int fraction_bits = std::numeric_limits<T>::digits - 1;
-    const T significand = 1 + std::ldexp(static_cast<T>(*any_in(0, (std::int64_t{1} << fraction_bits) - 1)),
-                                         -fraction_bits);
+    const T significand =
+        1 + std::ldexp(static_cast<T>(*any_in(0, (std::int64_t{1} << fraction_bits) - 1)),
+                       -fraction_bits);
     const int exponent = static_cast<int>(*any_in(0, min_exponent<T>));
     return static_cast<T>(*either_sign()) * std::ldexp(significand, -exponent);
   });
@@ -153,13 +161,16 @@ rc::Gen<T> direction_component() {
       {1, signed_zero<T>()},
       {2, tiny_component<T>()},
       {2, uniform_value<T>(4)},
-      {1, rc::gen::exec([] { return std::ldexp(static_cast<T>(*small_integer(7)), -static_cast<int>(*any_in(1, 4))); })},
+      {1, rc::gen::exec([] {
+         return std::ldexp(static_cast<T>(*small_integer(7)), -static_cast<int>(*any_in(1, 4)));
+       })},
   });
 }
 
 template <class T>
 rc::Gen<std::array<T, 3>> integer_ratio_direction() {
-  const auto component = rc::gen::map(small_integer(3), [](std::int64_t k) { return static_cast<T>(k); });
+  const auto component =
+      rc::gen::map(small_integer(3), [](std::int64_t k) { return static_cast<T>(k); });
   return rc::gen::suchThat(three<T>(component), moving<T>);
 }
 
@@ -173,7 +184,8 @@ rc::Gen<std::array<T, 3>> direction() {
 
 template <class T>
 rc::Gen<Ray<T>> edge_ray() {
-  return rc::gen::exec([] { return make_ray(*three<T>(coordinate<T>()), *direction<T>(), *short_range<T>()); });
+  return rc::gen::exec(
+      [] { return make_ray(*three<T>(coordinate<T>()), *direction<T>(), *short_range<T>()); });
 }
 
 template <class T>
@@ -181,20 +193,24 @@ rc::Gen<Ray<T>> corner_ray() {
   return rc::gen::exec([] {
     const T t0 = static_cast<T>(*small_integer(32)) / 4;
     const double length = static_cast<double>(*any_in(0, 96)) / 4;
-    return make_ray(*three<T>(integer_or_half<T>(20)), *integer_ratio_direction<T>(), range_from(t0, length));
+    return make_ray(*three<T>(integer_or_half<T>(20)), *integer_ratio_direction<T>(),
+                    range_from(t0, length));
   });
 }
 
 template <class T>
 rc::Gen<Ray<T>> huge_ray() {
-  return rc::gen::exec([] { return make_ray(*three<T>(huge_coordinate<T>()), *direction<T>(), *short_range<T>()); });
+  return rc::gen::exec(
+      [] { return make_ray(*three<T>(huge_coordinate<T>()), *direction<T>(), *short_range<T>()); });
 }
 
 template <class T>
 rc::Gen<Ray<T>> long_ray() {
   return rc::gen::exec([] {
-    const double length = 128 + std::ldexp(static_cast<double>(*any_in(0, std::int64_t{1} << 52)), -42);
-    return make_ray(*three<T>(coordinate<T>()), *direction<T>(), range_from(*start_time<T>(), length));
+    const double length =
+        128 + std::ldexp(static_cast<double>(*any_in(0, std::int64_t{1} << 52)), -42);
+    return make_ray(*three<T>(coordinate<T>()), *direction<T>(),
+                    range_from(*start_time<T>(), length));
   });
 }
 
@@ -226,7 +242,8 @@ rc::Gen<Ray<T>> uniform_ray() {
   return rc::gen::exec([] {
     const auto direction = rc::gen::suchThat(three<T>(uniform_value<T>(1)), moving<T>);
     const double length = std::ldexp(static_cast<double>(*any_in(0, std::int64_t{1} << 52)), -47);
-    return make_ray(*three<T>(uniform_value<T>(64)), *direction, range_from(*uniform_value<T>(4), length));
+    return make_ray(*three<T>(uniform_value<T>(64)), *direction,
+                    range_from(*uniform_value<T>(4), length));
   });
 }
 
@@ -234,7 +251,7 @@ template <class T>
 rc::Gen<Ray<T>> any_ray() {
   return rc::gen::weightedOneOf<Ray<T>>({
       {3, edge_ray<T>()},
-      {2, corner_ray<T>()},
+      {3, corner_ray<T>()},
       {2, boundary_plane_ray<T>()},
       {2, uniform_ray<T>()},
       {1, huge_ray<T>()},
@@ -246,8 +263,9 @@ rc::Gen<Ray<T>> any_ray() {
 template <class T>
 rc::Gen<T> offset_rounding_coordinate() {
   // In double most candidates add 1/2 exactly; tiny ones and those beside +-1/2 do not.
-  const auto candidates = rc::gen::oneOf(decimal_value<T>(), huge_coordinate<T>(), uniform_value<T>(32),
-                                         tiny_component<T>(), beside_integer_or_half<T>(1));
+  const auto candidates =
+      rc::gen::oneOf(decimal_value<T>(), huge_coordinate<T>(), uniform_value<T>(32),
+                     tiny_component<T>(), beside_integer_or_half<T>(1));
   return rc::gen::suchThat(candidates, [](T o) { return !adds_exactly(o, T(0.5)); });
 }
 
@@ -266,33 +284,37 @@ rc::Gen<Grid> grid() {
   const auto level = rc::gen::weightedOneOf<unsigned>({
       {3, rc::gen::just(0u)},
       {2, rc::gen::element(3u, 7u)},
-      {1, rc::gen::map(any_in(0, max_level), [](std::int64_t l) { return static_cast<unsigned>(l); })},
+      {1,
+       rc::gen::map(any_in(0, max_level), [](std::int64_t l) { return static_cast<unsigned>(l); })},
   });
-  return rc::gen::apply([](Convention c, unsigned l) { return Grid{c, l}; },
-                        rc::gen::element(Convention::cell, Convention::node), level);
+  return rc::gen::apply(
+      [](Convention c, unsigned l) {
+        return Grid{c, l};
+      },
+      rc::gen::element(Convention::cell, Convention::node), level);
 }
 
-#define CELLDDA_PROPS_GENERATORS(T)                                   \
-  template rc::Gen<T> integer_or_half<T>(int);                        \
-  template rc::Gen<T> beside_integer_or_half<T>(int);                 \
-  template rc::Gen<T> huge_coordinate<T>();                           \
-  template rc::Gen<T> uniform_value<T>(double);                       \
-  template rc::Gen<T> decimal_value<T>();                             \
-  template rc::Gen<T> tiny_component<T>();                            \
-  template rc::Gen<T> signed_zero<T>();                               \
-  template rc::Gen<T> coordinate<T>();                                \
-  template rc::Gen<T> direction_component<T>();                      \
-  template rc::Gen<std::array<T, 3>> integer_ratio_direction<T>();    \
-  template rc::Gen<std::array<T, 3>> direction<T>();                  \
-  template rc::Gen<Ray<T>> edge_ray<T>();                             \
-  template rc::Gen<Ray<T>> corner_ray<T>();                           \
-  template rc::Gen<Ray<T>> huge_ray<T>();                             \
-  template rc::Gen<Ray<T>> long_ray<T>();                             \
-  template rc::Gen<Ray<T>> point_ray<T>();                            \
-  template rc::Gen<Ray<T>> boundary_plane_ray<T>();                   \
-  template rc::Gen<Ray<T>> uniform_ray<T>();                          \
-  template rc::Gen<Ray<T>> any_ray<T>();                              \
-  template rc::Gen<T> offset_rounding_coordinate<T>();                \
+#define CELLDDA_PROPS_GENERATORS(T)                                \
+  template rc::Gen<T> integer_or_half<T>(int);                     \
+  template rc::Gen<T> beside_integer_or_half<T>(int);              \
+  template rc::Gen<T> huge_coordinate<T>();                        \
+  template rc::Gen<T> uniform_value<T>(double);                    \
+  template rc::Gen<T> decimal_value<T>();                          \
+  template rc::Gen<T> tiny_component<T>();                         \
+  template rc::Gen<T> signed_zero<T>();                            \
+  template rc::Gen<T> coordinate<T>();                             \
+  template rc::Gen<T> direction_component<T>();                    \
+  template rc::Gen<std::array<T, 3>> integer_ratio_direction<T>(); \
+  template rc::Gen<std::array<T, 3>> direction<T>();               \
+  template rc::Gen<Ray<T>> edge_ray<T>();                          \
+  template rc::Gen<Ray<T>> corner_ray<T>();                        \
+  template rc::Gen<Ray<T>> huge_ray<T>();                          \
+  template rc::Gen<Ray<T>> long_ray<T>();                          \
+  template rc::Gen<Ray<T>> point_ray<T>();                         \
+  template rc::Gen<Ray<T>> boundary_plane_ray<T>();                \
+  template rc::Gen<Ray<T>> uniform_ray<T>();                       \
+  template rc::Gen<Ray<T>> any_ray<T>();                           \
+  template rc::Gen<T> offset_rounding_coordinate<T>();             \
   template rc::Gen<Ray<T>> offset_rounding_ray<T>();
 CELLDDA_PROPS_GENERATORS(float)
 CELLDDA_PROPS_GENERATORS(double)

@@ -9,10 +9,10 @@
 // with few bits. Randomness comes only from RapidCheck's seed (RC_PARAMS, see README.md).
 #pragma once
 
+#include <rapidcheck.h>
+
 #include <array>
 #include <cstdint>
-
-#include <rapidcheck.h>
 
 #include "celldda/ray.hpp"
 #include "show.hpp"

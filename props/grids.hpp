@@ -12,8 +12,12 @@
 namespace celldda::props {
 
 inline constexpr std::array<Grid, 6> reference_grids{{
-    {Convention::cell, 0}, {Convention::cell, 3}, {Convention::cell, 7},
-    {Convention::node, 0}, {Convention::node, 3}, {Convention::node, 7},
+    {Convention::cell, 0},
+    {Convention::cell, 3},
+    {Convention::cell, 7},
+    {Convention::node, 0},
+    {Convention::node, 3},
+    {Convention::node, 7},
 }};
 
 /// The grid as `celldda trace` options, for failure messages.

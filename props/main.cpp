@@ -10,7 +10,7 @@
 
 namespace {
 
-constexpr const char* default_params = "seed=20240611 max_success=100";
+constexpr const char* default_params = "seed=20240611 max_success=1000";
 
 }  // namespace
 

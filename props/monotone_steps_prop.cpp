@@ -5,10 +5,10 @@
 
 #include <string>
 
+#include "exact_checks.hpp"
 #include "generators.hpp"
 #include "oracle_list.hpp"
 #include "require.hpp"
-#include "transition_times.hpp"
 
 namespace celldda::props {
 namespace {

@@ -35,7 +35,7 @@ void cell_traversal_is_node_traversal_of_exact_offset() {
   for (unsigned level : {0u, 3u, 7u}) {
     const Grid cells{Convention::cell, level}, nodes{Convention::node, level};
     require_no_problem(cells, first_difference(library_list(ray, cells, Mode::exact),
-                                                library_list(offset_ray(ray), nodes, Mode::exact)));
+                                               library_list(offset_ray(ray), nodes, Mode::exact)));
   }
 }
 
@@ -47,15 +47,25 @@ void cell_traversal_ignores_rounded_offset() {
     const Grid cells{Convention::cell, level}, nodes{Convention::node, level};
     const List<T> expected = oracle_list(ray, cells);
     require_no_problem(cells, first_difference(library_list(ray, cells, Mode::exact), expected));
-    recipe_breaks = recipe_breaks || !first_difference(library_list(offset_ray(ray), nodes, Mode::exact), expected).empty();
+    recipe_breaks =
+        recipe_breaks ||
+        !first_difference(library_list(offset_ray(ray), nodes, Mode::exact), expected).empty();
   }
   RC_CLASSIFY(recipe_breaks, "the node traversal of the rounded offset differs");
 }
 
-RC_GTEST_PROP(OffsetIdentity, ExactOffsetDouble, ()) { cell_traversal_is_node_traversal_of_exact_offset<double>(); }
-RC_GTEST_PROP(OffsetIdentity, ExactOffsetFloat, ()) { cell_traversal_is_node_traversal_of_exact_offset<float>(); }
-RC_GTEST_PROP(OffsetIdentity, RoundedOffsetDouble, ()) { cell_traversal_ignores_rounded_offset<double>(); }
-RC_GTEST_PROP(OffsetIdentity, RoundedOffsetFloat, ()) { cell_traversal_ignores_rounded_offset<float>(); }
+RC_GTEST_PROP(OffsetIdentity, ExactOffsetDouble, ()) {
+  cell_traversal_is_node_traversal_of_exact_offset<double>();
+}
+RC_GTEST_PROP(OffsetIdentity, ExactOffsetFloat, ()) {
+  cell_traversal_is_node_traversal_of_exact_offset<float>();
+}
+RC_GTEST_PROP(OffsetIdentity, RoundedOffsetDouble, ()) {
+  cell_traversal_ignores_rounded_offset<double>();
+}
+RC_GTEST_PROP(OffsetIdentity, RoundedOffsetFloat, ()) {
+  cell_traversal_ignores_rounded_offset<float>();
+}
 
 }  // namespace
 }  // namespace celldda::props

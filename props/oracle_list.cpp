@@ -2,22 +2,13 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <type_traits>
-
-#include "celldda_oracle/rounding.hpp"
 
 namespace celldda::props {
 namespace {
 
 template <class T>
-T round_to(const CGAL::Exact_rational& value) {
-  if constexpr (std::is_same_v<T, float>) return oracle::round_to_float(value);
-  else return oracle::round_to_double(value);
-}
-
-template <class T>
 std::string entry_text(const std::vector<Entry<T>>& entries, std::size_t i) {
-  if (i >= entries.size()) return "(none)";
+  if (i >= entries.size()) return "(none)\n";
   return testing::to_text(std::vector<Entry<T>>{entries[i]});
 }
 
@@ -42,9 +33,11 @@ List<T> oracle_list(const Ray<T>& ray, Grid grid) {
 template <class T>
 std::string first_difference(const List<T>& got, const List<T>& expected) {
   if (got.error != expected.error)
-    return std::string("error: got '") + describe(got.error) + "', expected '" + describe(expected.error) + "'";
+    return std::string("error: got '") + describe(got.error) + "', expected '" +
+           describe(expected.error) + "'";
   if (got.truncated != expected.truncated)
-    return got.truncated ? "got a truncated list, expected a whole one" : "got a whole list, expected a truncated one";
+    return got.truncated ? "got a truncated list, expected a whole one"
+                         : "got a whole list, expected a truncated one";
   const std::size_t n = std::max(got.entries.size(), expected.entries.size());
   for (std::size_t i = 0; i < n; ++i) {
     const bool same = i < got.entries.size() && i < expected.entries.size() &&
@@ -55,14 +48,15 @@ std::string first_difference(const List<T>& got, const List<T>& expected) {
     char head[96];
     std::snprintf(head, sizeof head, "entry %zu of %zu (expected %zu):\n", i, got.entries.size(),
                   expected.entries.size());
-    return head + ("  got      " + entry_text(got.entries, i)) + ("  expected " + entry_text(expected.entries, i));
+    return head + ("  got      " + entry_text(got.entries, i)) +
+           ("  expected " + entry_text(expected.entries, i));
   }
   return "";
 }
 
-#define CELLDDA_PROPS_ORACLE_LIST(T)                                                 \
-  template List<T> library_list<T>(const Ray<T>&, Grid, Mode, std::size_t);                 \
-  template List<T> oracle_list<T>(const Ray<T>&, Grid);                              \
+#define CELLDDA_PROPS_ORACLE_LIST(T)                                        \
+  template List<T> library_list<T>(const Ray<T>&, Grid, Mode, std::size_t); \
+  template List<T> oracle_list<T>(const Ray<T>&, Grid);                     \
   template std::string first_difference<T>(const List<T>&, const List<T>&);
 CELLDDA_PROPS_ORACLE_LIST(float)
 CELLDDA_PROPS_ORACLE_LIST(double)

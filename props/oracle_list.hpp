@@ -5,17 +5,28 @@
 
 #include <cstddef>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "celldda/ray.hpp"
 #include "celldda/ray_error.hpp"
 #include "celldda_oracle/oracle.hpp"
+#include "celldda_oracle/rounding.hpp"
 #include "support/trace_list.hpp"
 
 namespace celldda::props {
 
 /// The cap on entries in every comparison: both sides cut at it, and must cut alike.
 inline constexpr std::size_t entry_cap = 4096;
+
+/// An exact value correctly rounded to T, once (never float through double).
+template <class T>
+T round_to(const CGAL::Exact_rational& value) {
+  if constexpr (std::is_same_v<T, float>)
+    return oracle::round_to_float(value);
+  else
+    return oracle::round_to_double(value);
+}
 
 /// An answer as a list of entries with times in T: the library's, or the oracle's rounded.
 template <class T>

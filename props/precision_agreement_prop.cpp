@@ -31,7 +31,8 @@ std::string index_list_problem(const List<float>& narrow, const List<double>& wi
   if (narrow.truncated != wide.truncated || narrow.entries.size() != wide.entries.size())
     return "the lists have different lengths";
   for (std::size_t i = 0; i < narrow.entries.size(); ++i)
-    if (narrow.entries[i].ijk != wide.entries[i].ijk) return "the index lists differ at entry " + std::to_string(i);
+    if (narrow.entries[i].ijk != wide.entries[i].ijk)
+      return "the index lists differ at entry " + std::to_string(i);
   return "";
 }
 

@@ -2,9 +2,9 @@
 // (show.hpp) and its seed; this adds the grid and what went wrong.
 #pragma once
 
-#include <string>
-
 #include <rapidcheck.h>
+
+#include <string>
 
 #include "grids.hpp"
 

@@ -20,9 +20,14 @@ void showValue(const Ray<T>& ray, std::ostream& os) {
   os << line << (std::is_same_v<T, float> ? "  (--precision float)" : "  (--precision double)");
 }
 
+inline void showValue(Convention convention, std::ostream& os) {
+  os << (convention == Convention::cell ? "cell" : "node");
+}
+
 inline void showValue(const Grid& grid, std::ostream& os) {
-  os << "--convention " << (grid.convention == Convention::cell ? "cell" : "node") << " --level "
-     << grid.level;
+  os << "--convention ";
+  showValue(grid.convention, os);
+  os << " --level " << grid.level;
 }
 
 }  // namespace celldda

@@ -17,11 +17,12 @@ namespace {
 template <class T>
 void translation_shifts_indices() {
   const Ray<T> ray = *any_ray<T>();
-  const Grid grid{*rc::gen::element(Convention::cell, Convention::node), *rc::gen::element(0u, 3u, 7u, 20u)};
+  const Grid grid{*rc::gen::element(Convention::cell, Convention::node),
+                  *rc::gen::element(0u, 3u, 7u, 20u)};
   Ray<T> moved = ray;
   Index3 shift{};
   for (int a = 0; a < 3; ++a) {
-    shift[a] = static_cast<std::int32_t>(*small_integer(3)) << grid.level;
+    shift[a] = static_cast<std::int32_t>(*small_integer(3) * (std::int64_t{1} << grid.level));
     const T offset = static_cast<T>(shift[a]);  // at most 3 * 2^20: exact in float
     RC_PRE(adds_exactly(ray.origin[a], offset));
     moved.origin[a] = ray.origin[a] + offset;

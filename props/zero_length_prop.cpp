@@ -1,5 +1,5 @@
 // Zero-length entries come only from the contract's rules (section 3), checked on exact times
-// recomputed from the list's own steps (transition_times.hpp), not from the oracle:
+// recomputed from the list's own steps (exact_checks.hpp), not from the oracle:
 //  - the axes of one step cross at the same exact time (a same-sign tie is a diagonal jump);
 //  - no step moves a + axis and a - axis together: the zero-length entry between is missing;
 //  - an entry of exact length zero is a mixed-sign tie (entered by + axes, left by - axes),
@@ -9,24 +9,17 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include <set>
 #include <string>
-#include <type_traits>
 #include <vector>
 
-#include "celldda_oracle/rounding.hpp"
+#include "exact_checks.hpp"
 #include "generators.hpp"
 #include "oracle_list.hpp"
 #include "require.hpp"
-#include "transition_times.hpp"
 
 namespace celldda::props {
 namespace {
-
-template <class T>
-T round_to(const mpq_class& value) {
-  if constexpr (std::is_same_v<T, float>) return oracle::round_to_float(value);
-  else return oracle::round_to_double(value);
-}
 
 // The tag of a zero-length entry, or "" when it breaks the rules.
 const char* zero_length_kind(std::size_t i, std::size_t n, bool truncated,
@@ -39,8 +32,10 @@ const char* zero_length_kind(std::size_t i, std::size_t n, bool truncated,
   return entered_by_plus && left_by_minus ? "mixed-sign tie" : "";
 }
 
+// Checks the list; the kinds of zero-length entry met go into `kinds`.
 template <class T>
-std::string zero_length_problem(const Ray<T>& ray, Grid grid, const List<T>& list) {
+std::string zero_length_problem(const Ray<T>& ray, Grid grid, const List<T>& list,
+                                std::set<std::string>& kinds) {
   const std::vector<Entry<T>>& e = list.entries;
   const std::size_t n = e.size();
   if (list.error != RayError::none || n == 0) return "no list";
@@ -58,7 +53,8 @@ std::string zero_length_problem(const Ray<T>& ray, Grid grid, const List<T>& lis
     const mpq_class enter = i == 0 ? exact_value(ray.t0) : steps[i - 1].time;
     const bool exit_known = i + 1 < n || !list.truncated;
     const mpq_class exit = i + 1 < n ? steps[i].time : exact_value(ray.t1);
-    const std::string at = " at entry " + std::to_string(i) + ": " + testing::to_text(std::vector<Entry<T>>{e[i]});
+    const std::string at =
+        " at entry " + std::to_string(i) + ": " + testing::to_text(std::vector<Entry<T>>{e[i]});
     if (enter < exact_value(ray.t0) || (exit_known && exit > exact_value(ray.t1)))
       return "a crossing outside [t0, t1]" + at;
     if (exit_known && enter > exit) return "exact times run backwards" + at;
@@ -67,7 +63,7 @@ std::string zero_length_problem(const Ray<T>& ray, Grid grid, const List<T>& lis
     if (!exit_known || enter != exit) continue;
     const char* kind = zero_length_kind(i, n, list.truncated, steps);
     if (*kind == '\0') return "a zero-length entry the contract does not allow" + at;
-    RC_TAG(std::string(kind));
+    kinds.insert(kind);
   }
   return "";
 }
@@ -76,7 +72,10 @@ template <class T>
 void zero_length_entries_follow_the_rules() {
   const Ray<T> ray = *any_ray<T>();
   const Grid grid = *props::grid();
-  require_no_problem(grid, zero_length_problem(ray, grid, library_list(ray, grid, Mode::exact)));
+  std::set<std::string> kinds;
+  require_no_problem(grid,
+                     zero_length_problem(ray, grid, library_list(ray, grid, Mode::exact), kinds));
+  for (const std::string& kind : kinds) RC_TAG(kind);
 }
 
 RC_GTEST_PROP(ZeroLength, Double, ()) { zero_length_entries_follow_the_rules<double>(); }

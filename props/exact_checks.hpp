@@ -1,14 +1,14 @@
-// Exact times of a listed traversal, recomputed from its index steps alone: the step from one
-// entry to the next says which axes crossed which boundaries, and the crossing of boundary B
-// by axis a happens at the exact rational (B - o_a) / d_a. No oracle code is involved, so the
-// properties built on this check the library's list against the contract directly.
+// Exact facts about a listed traversal, recomputed in rationals from the ray and the list
+// alone: the block that holds the exact point at a given t, and what each step between two
+// entries means (which axes crossed which boundaries, and when: boundary B is crossed by axis
+// a at (B - o_a) / d_a). No oracle code is involved, so the properties built on these check
+// the library's list against the contract directly.
 #pragma once
+
+#include <gmpxx.h>
 
 #include <cstdint>
 #include <optional>
-#include <vector>
-
-#include <gmpxx.h>
 
 #include "celldda/ray.hpp"
 
@@ -28,9 +28,14 @@ mpq_class exact_value(T v) {
   return mpq_class(static_cast<double>(v));
 }
 
+/// The block origin (grid.level, grid.convention) that holds the exact point o + t d.
+template <class T>
+Index3 block_at(const Ray<T>& ray, Grid grid, const mpq_class& t);
+
 /// The step from block `from` to block `to` (block origins at grid.level); nullopt when some
 /// axis moved by other than one block, or against its direction, or not at all (no step).
 template <class T>
-std::optional<Transition> transition(const Ray<T>& ray, Grid grid, const Index3& from, const Index3& to);
+std::optional<Transition> transition(const Ray<T>& ray, Grid grid, const Index3& from,
+                                     const Index3& to);
 
 }  // namespace celldda::props
