@@ -1,4 +1,4 @@
-# The oracle's self-checks: GoogleTest for the library, tool_check.cmake for the command.
+# The oracle's self-checks: GoogleTest for the library, cmake/check_tool_run.cmake for the command.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -34,7 +34,7 @@ function(oracle_tool_test name allowed_rc)
     list(APPEND definitions "-DEXPECTED=${arg_EXPECTED}")
   endif()
   add_test(NAME oracle.tool.${name}
-    COMMAND ${CMAKE_COMMAND} ${definitions} -P ${CMAKE_CURRENT_SOURCE_DIR}/tool_check.cmake)
+    COMMAND ${CMAKE_COMMAND} ${definitions} -P ${PROJECT_SOURCE_DIR}/cmake/check_tool_run.cmake)
 endfunction()
 
 set(contract ${PROJECT_SOURCE_DIR}/tests/data/contract)

@@ -1,37 +1,41 @@
-# The command-line tool, run as a user runs it.
-set(run ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:celldda_tool>)
+# The command-line tool, run as a user runs it (cmake/check_tool_run.cmake).
 set(here ${CMAKE_CURRENT_SOURCE_DIR})
 set(contract ${PROJECT_SOURCE_DIR}/tests/data/contract)
 
+# tool_test(<name> <exit status> ARGS <arguments...> [INPUT <stdin file>] [EXPECTED <file>]
+#           [MATCH <regex>])
+function(tool_test name exit_status)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "INPUT;EXPECTED;MATCH" "ARGS")
+  list(JOIN arg_ARGS "|" args)
+  set(definitions "-DTOOL=$<TARGET_FILE:celldda_tool>" "-DARGS=${args}" "-DALLOWED_RC=${exit_status}")
+  foreach(option INPUT EXPECTED MATCH)
+    if(DEFINED arg_${option})
+      list(APPEND definitions "-D${option}=${arg_${option}}")
+    endif()
+  endforeach()
+  add_test(NAME tool.${name}
+    COMMAND ${CMAKE_COMMAND} ${definitions} -P ${PROJECT_SOURCE_DIR}/cmake/check_tool_run.cmake)
+endfunction()
+
 foreach(convention cell node)
   foreach(precision double float)
-    add_test(NAME tool.contract.${convention}.${precision}
-      COMMAND ${run} "-DARGS=trace;--convention;${convention};--precision;${precision};${contract}/rays.txt"
-        -DEXPECTED=${contract}/expected-${convention}-${precision}.txt -DEXIT=0 -P ${here}/run_tool.cmake)
+    tool_test(contract.${convention}.${precision} 0
+      ARGS trace --convention ${convention} --precision ${precision} ${contract}/rays.txt
+      EXPECTED ${contract}/expected-${convention}-${precision}.txt)
   endforeach()
 endforeach()
-add_test(NAME tool.mixed_input_from_stdin
-  COMMAND ${run} "-DARGS=trace;--convention=node" -DINPUT=${here}/mixed_input.txt
-    -DEXPECTED=${here}/mixed_expected.txt -DEXIT=1 -P ${here}/run_tool.cmake)
-add_test(NAME tool.truncated_at_cap
-  COMMAND ${run} "-DARGS=trace;--max-cells;3;${here}/long_ray.txt"
-    -DEXPECTED=${here}/long_expected.txt -DEXIT=1 -P ${here}/run_tool.cmake)
-add_test(NAME tool.level_and_mode_options
-  COMMAND ${run} "-DARGS=trace;--level;3;--mode;fast;--precision;float;${here}/long_ray.txt"
-    "-DMATCH=^ray 0 125\n0 0 0 0x0p\\+0 0x1.ep\\+2\n" -DEXIT=0 -P ${here}/run_tool.cmake)
-add_test(NAME tool.seed_mode
-  COMMAND ${run} "-DARGS=trace;--mode;seed;${contract}/rays.txt" "-DMATCH=ray 11 " -DEXIT=0
-    -P ${here}/run_tool.cmake)
-add_test(NAME tool.help
-  COMMAND ${run} "-DARGS=--help" "-DMATCH=trace" -DEXIT=0 -P ${here}/run_tool.cmake)
-add_test(NAME tool.trace_help
-  COMMAND ${run} "-DARGS=trace;--help" "-DMATCH=--convention.*--precision.*--mode.*--level.*--max-cells"
-    -DEXIT=0 -P ${here}/run_tool.cmake)
+tool_test(mixed_input_from_stdin 1 ARGS trace --convention=node
+  INPUT ${here}/mixed_input.txt EXPECTED ${here}/mixed_expected.txt)
+tool_test(truncated_at_cap 1 ARGS trace --max-cells 3 ${here}/long_ray.txt
+  EXPECTED ${here}/long_expected.txt)
+tool_test(level_and_mode_options 0 ARGS trace --level 3 --mode fast --precision float ${here}/long_ray.txt
+  MATCH "^ray 0 125\n0 0 0 0x0p\\+0 0x1.ep\\+2\n")
+tool_test(seed_mode 0 ARGS trace --mode seed ${contract}/rays.txt MATCH "ray 11 ")
+tool_test(help 0 ARGS --help MATCH "trace")
+tool_test(trace_help 0 ARGS trace --help MATCH "--convention.*--precision.*--mode.*--level.*--max-cells")
 foreach(bad "--convention;edge" "--precision;half" "--mode;magic" "--level;32" "--level;-1"
             "--max-cells;0" "--max-cells;ten" "--frobnicate" "--level" "no-such-file.txt")
   string(REPLACE ";" "_" name "${bad}")
-  add_test(NAME tool.bad_arguments.${name}
-    COMMAND ${run} "-DARGS=trace;${bad}" "-DMATCH=celldda trace: " -DEXIT=2 -P ${here}/run_tool.cmake)
+  tool_test(bad_arguments.${name} 2 ARGS trace ${bad} MATCH "celldda trace: ")
 endforeach()
-add_test(NAME tool.unknown_command
-  COMMAND ${run} "-DARGS=untrace" "-DMATCH=unknown command" -DEXIT=2 -P ${here}/run_tool.cmake)
+tool_test(unknown_command 2 ARGS untrace MATCH "unknown command")

@@ -1,7 +1,8 @@
-# Runs celldda-oracle once and checks its exit status and, when EXPECTED is given, its
-# standard output against that file without its '#' lines.
+# Runs a command-line tool (celldda, celldda-oracle) once as a user would and checks its exit
+# status, its standard output against EXPECTED without that file's '#' lines, and that
+# stdout+stderr match the regular expression MATCH.
 #   cmake -DTOOL=<exe> -DARGS=<a|b|c> -DALLOWED_RC=<0|1> [-DINPUT=<stdin file>]
-#         [-DEXPECTED=<file>] -P tool_check.cmake
+#         [-DEXPECTED=<file>] [-DMATCH=<regex>] -P check_tool_run.cmake
 # Lists use '|' so that they survive add_test.
 cmake_minimum_required(VERSION 3.20)  # script mode starts with no policies set (IN_LIST)
 string(REPLACE "|" ";" args "${ARGS}")
@@ -29,4 +30,7 @@ if(DEFINED EXPECTED)
   if(NOT out STREQUAL expected)
     message(FATAL_ERROR "output differs from ${EXPECTED}\n--- got:\n${out}--- expected:\n${expected}")
   endif()
+endif()
+if(DEFINED MATCH AND NOT "${out}${err}" MATCHES "${MATCH}")
+  message(FATAL_ERROR "output does not match '${MATCH}':\n${out}${err}")
 endif()
