@@ -21,6 +21,8 @@ add_executable(celldda_props
   monotone_steps_prop.cpp
   offset_identity_prop.cpp
   precision_agreement_prop.cpp
+  product_range_ties_prop.cpp
+  range_ends_prop.cpp
   translation_prop.cpp
   zero_length_prop.cpp)
 # tests/ for the shared test helpers (support/trace_list.hpp).

@@ -1,9 +1,11 @@
 #include "generators.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "exactness.hpp"
+#include "support/extreme_rays.hpp"
 
 namespace celldda::props {
 namespace {
@@ -248,8 +250,58 @@ rc::Gen<Ray<T>> uniform_ray() {
 }
 
 template <class T>
+rc::Gen<Ray<T>> far_origin_ray() {
+  return rc::gen::exec([] {
+    constexpr bool is_float = std::is_same_v<T, float>;
+    const std::array<double, 3> target{*uniform_value<double>(64), *uniform_value<double>(64),
+                                       *uniform_value<double>(64)};
+    const int exponent = static_cast<int>(is_float ? *any_in(20, 30) : *any_in(50, 62));
+    const T t0 = static_cast<T>(std::ldexp(1 + std::ldexp(double(*any_in(0, 1 << 30)), -30), exponent));
+    return testing::far_origin_ray<T>(*direction<T>(), target, t0, static_cast<int>(*any_in(0, 3)));
+  });
+}
+
+template <class T>
+rc::Gen<Ray<T>> subnormal_direction_ray() {
+  return rc::gen::exec([] {
+    constexpr int digits = std::numeric_limits<T>::digits - 1;
+    const auto component = rc::gen::weightedOneOf<T>({
+        {1, signed_zero<T>()},
+        {3, rc::gen::map(small_integer(std::int64_t{1} << digits), [](std::int64_t k) {
+           return std::ldexp(static_cast<T>(k), -min_exponent<T>);
+         })},
+    });
+    const auto direction = rc::gen::suchThat(three<T>(component), moving<T>);
+    // t1 in [1/2, 1) times T's largest value, t0 below it or 0: t d stays a few cells.
+    const T t1 = std::numeric_limits<T>::max() *
+                 static_cast<T>(0.5 + std::ldexp(double(*any_in(0, 1 << 20)), -21));
+    const T t0 = *rc::gen::element(T(0), t1 / 2, testing::stepped(t1, -1));
+    return make_ray(*three<T>(coordinate<T>()), *direction, Range<T>{t0, t1});
+  });
+}
+
+rc::Gen<Ray<double>> product_extreme_ray() {
+  return rc::gen::exec([] {
+    using testing::ProductRange;
+    const auto range = *rc::gen::element(ProductRange::underflow, ProductRange::subnormal_direction,
+                                         ProductRange::overflow);
+    // e odd in (2^52, 2^54 / 3): see near_tie_ray.
+    const auto e = static_cast<std::uint64_t>((std::int64_t{1} << 52) + 1 + 2 * *any_in(0, std::int64_t{1} << 49));
+    Ray<double> ray = testing::near_tie_ray(range, e, *rc::gen::arbitrary<bool>(),
+                                            *rc::gen::arbitrary<bool>(),
+                                            static_cast<int>(*any_in(-16, 16)), *integer_or_half<double>(8));
+    const int rotation = static_cast<int>(*any_in(0, 2));
+    std::rotate(ray.origin.begin(), ray.origin.begin() + rotation, ray.origin.end());
+    std::rotate(ray.direction.begin(), ray.direction.begin() + rotation, ray.direction.end());
+    return ray;
+  });
+}
+
+template <class T>
 rc::Gen<Ray<T>> any_ray() {
   return rc::gen::weightedOneOf<Ray<T>>({
+      {1, far_origin_ray<T>()},
+      {1, subnormal_direction_ray<T>()},
       {3, edge_ray<T>()},
       {3, corner_ray<T>()},
       {2, boundary_plane_ray<T>()},
@@ -276,6 +328,42 @@ rc::Gen<Ray<T>> offset_rounding_ray() {
     const int axes = *rc::gen::element(1, 2, 4, 3, 5, 6, 7);  // a bit set of axes
     for (int a = 0; a < 3; ++a)
       if (axes >> a & 1) ray.origin[a] = *offset_rounding_coordinate<T>();
+    return ray;
+  });
+}
+
+namespace {
+
+// The time, rounded to T, at which axis a of `ray` crosses the first boundary of `grid` at or
+// beyond its (rounded) point at time t; a lattice boundary is k 2^level - h.
+template <class T>
+T next_crossing_time(const Ray<T>& ray, Grid grid, int a, T t) {
+  const double h = grid.convention == Convention::cell ? 0.5 : 0.0;
+  const double edge = std::ldexp(1.0, static_cast<int>(grid.level));
+  const double o = ray.origin[a], d = ray.direction[a];
+  const double block = std::floor((o + double(t) * d + h) / edge);
+  const double boundary = (d > 0 ? block + 1 : block) * edge - h;
+  return static_cast<T>((boundary - o) / d);
+}
+
+}  // namespace
+
+template <class T>
+rc::Gen<Ray<T>> near_end_crossing_ray(Grid grid) {
+  return rc::gen::exec([grid] {
+    Ray<T> ray = *any_ray<T>();
+    std::array<int, 3> moving_axes{};
+    int count = 0;
+    for (int a = 0; a < 3; ++a)
+      if (ray.direction[a] != 0) moving_axes[count++] = a;
+    const auto axis = [&] { return moving_axes[*any_in(0, count - 1)]; };
+    const T start = next_crossing_time(ray, grid, axis(), ray.t0);
+    const T end = next_crossing_time(ray, grid, axis(), ray.t1);
+    const T t0 = testing::stepped(start, static_cast<int>(*any_in(-3, 3)));
+    const T t1 = testing::stepped(end, static_cast<int>(*any_in(-3, 3)));
+    if (!(std::isfinite(t0) && std::isfinite(t1))) return ray;  // a crossing beyond T's range
+    ray.t0 = std::min(t0, t1);
+    ray.t1 = std::max(t0, t1);
     return ray;
   });
 }
@@ -313,9 +401,12 @@ rc::Gen<Grid> grid() {
   template rc::Gen<Ray<T>> point_ray<T>();                         \
   template rc::Gen<Ray<T>> boundary_plane_ray<T>();                \
   template rc::Gen<Ray<T>> uniform_ray<T>();                       \
+  template rc::Gen<Ray<T>> far_origin_ray<T>();                    \
+  template rc::Gen<Ray<T>> subnormal_direction_ray<T>();           \
   template rc::Gen<Ray<T>> any_ray<T>();                           \
   template rc::Gen<T> offset_rounding_coordinate<T>();             \
-  template rc::Gen<Ray<T>> offset_rounding_ray<T>();
+  template rc::Gen<Ray<T>> offset_rounding_ray<T>();                \
+  template rc::Gen<Ray<T>> near_end_crossing_ray<T>(Grid);
 CELLDDA_PROPS_GENERATORS(float)
 CELLDDA_PROPS_GENERATORS(double)
 #undef CELLDDA_PROPS_GENERATORS

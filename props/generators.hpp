@@ -102,6 +102,17 @@ rc::Gen<Ray<T>> boundary_plane_ray();
 template <class T>
 rc::Gen<Ray<T>> uniform_ray();
 
+/// |o| up to 2^62 (2^30 in float) brought back near the lattice's middle by t0 up to 2^62
+/// (2^30), t1 0 to 3 ulps above (support/extreme_rays.hpp): boundary - origin is inexact, so
+/// crossings take the two-term rounding paths.
+template <class T>
+rc::Gen<Ray<T>> far_origin_ray();
+
+/// Direction components from T's smallest subnormal up to 2^digits of it, over t up to T's
+/// largest value: quotients beyond the corrected rounding's range.
+template <class T>
+rc::Gen<Ray<T>> subnormal_direction_ray();
+
 /// The mix the properties draw from: every kind above.
 template <class T>
 rc::Gen<Ray<T>> any_ray();
@@ -114,6 +125,17 @@ rc::Gen<T> offset_rounding_coordinate();
 /// recipe o + 1/2 rounds on those axes.
 template <class T>
 rc::Gen<Ray<T>> offset_rounding_ray();
+
+/// any_ray() with t0 and t1 moved onto a crossing time and 0 to 3 steps of nextafter in T
+/// either way: crossings within a few ulps of the range's ends, where an approximate time
+/// (fast mode's) falls outside [t0, t1] unless clamped. The crossings are of `grid`'s
+/// boundaries; the two ends are swapped when they come out reversed.
+template <class T>
+rc::Gen<Ray<T>> near_end_crossing_ray(Grid grid);
+
+/// Double near-ties whose cross products underflow or overflow (testing::near_tie_ray), the
+/// axes permuted.
+rc::Gen<Ray<double>> product_extreme_ray();
 
 // --- grids ---------------------------------------------------------------------------------
 

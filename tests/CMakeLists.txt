@@ -6,6 +6,7 @@ add_executable(celldda_tests
   contract_examples_test.cpp
   exact_accumulator_test.cpp
   exact_signs_test.cpp
+  fast_worst_cases_test.cpp
   hand_worked_test.cpp
   invariance_test.cpp
   rejection_test.cpp
@@ -13,7 +14,8 @@ add_executable(celldda_tests
 target_link_libraries(celldda_tests PRIVATE celldda::celldda celldda_project_options GTest::gtest_main)
 target_include_directories(celldda_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(celldda_tests PRIVATE
-  CELLDDA_CONTRACT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/contract")
+  CELLDDA_CONTRACT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/contract"
+  CELLDDA_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(celldda_tests)
 if(CELLDDA_BUILD_TOOLS)
   add_subdirectory(tool)

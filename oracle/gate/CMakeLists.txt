@@ -7,6 +7,8 @@ add_executable(celldda-gate
   gate_main.cpp
   tally.cpp)
 target_link_libraries(celldda-gate PRIVATE celldda_oracle celldda_project_options)
+# tests/ for the hard-ray constructions the corpus shares with the properties.
+target_include_directories(celldda-gate PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 find_package(Threads REQUIRED)
 target_link_libraries(celldda-gate PRIVATE Threads::Threads)
 # The reproduction line a failure prints names the two tools by their built paths.

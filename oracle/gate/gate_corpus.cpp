@@ -1,7 +1,10 @@
 #include "gate_corpus.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include "support/extreme_rays.hpp"
 
 namespace celldda::gate {
 
@@ -18,6 +21,9 @@ const char* category_name(Category category) {
     case Category::boundary_plane: return "boundary-plane";
     case Category::degenerate: return "degenerate";
     case Category::invalid: return "invalid";
+    case Category::far_origin: return "far-origin";
+    case Category::subnormal_direction: return "subnormal-direction";
+    case Category::product_extremes: return "product-extremes";
     case Category::case_file: return "case-file";
   }
   return "unknown";
@@ -52,7 +58,7 @@ class Stream {
 };
 
 // Category shares out of 1000, in enum order; long rays are few because they are costly.
-constexpr int share[category_count] = {120, 110, 80, 120, 120, 100, 80, 20, 70, 80, 100, 0};
+constexpr int share[category_count] = {90, 90, 70, 100, 100, 90, 80, 20, 70, 60, 80, 60, 40, 50, 0};
 
 Category pick_category(Stream& s) {
   int roll = s.below(1000);
@@ -69,6 +75,24 @@ double nudged(Stream& s, double x) {
   for (int k = s.between(-4, 4); k != 0; k += k > 0 ? -1 : 1)
     x = std::nextafter(x, k > 0 ? INFINITY : -INFINITY);
   return x;
+}
+
+template <class T>
+void copy_ray(const Ray<T>& ray, std::array<double, 8>& v) {
+  for (int a = 0; a < 3; ++a) v[a] = ray.origin[a], v[3 + a] = ray.direction[a];
+  v[6] = ray.t0, v[7] = ray.t1;
+}
+
+// A far-origin ray (testing::far_origin_ray) in the precision it is traced in: t0 from 2^50
+// to 2^60 in double (2^20 to 2^30 in float), up to 3 ulps long, a few thousand cells at most.
+template <class T>
+void fill_far_origin(Stream& s, const double* d, std::array<double, 8>& v) {
+  constexpr bool is_float = std::is_same_v<T, float>;
+  std::array<double, 3> target{};
+  std::array<T, 3> direction{};
+  for (int a = 0; a < 3; ++a) target[a] = s.uniform(-64, 64), direction[a] = static_cast<T>(d[a]);
+  const T t0 = static_cast<T>(std::ldexp(1 + s.unit(), is_float ? s.between(20, 30) : s.between(50, 60)));
+  copy_ray(testing::far_origin_ray(direction, target, t0, s.between(0, 3)), v);
 }
 
 void fill(Stream& s, CorpusRay& r) {
@@ -155,6 +179,39 @@ void fill(Stream& s, CorpusRay& r) {
       if (s.coin()) o[s.below(3)] = -0.0;
       t1 = t0 = s.coin() ? s.between(-8, 8) * 0.25 : s.uniform(-8, 8);
       break;
+    case Category::far_origin:
+      if (d[0] == 0 && d[1] == 0 && d[2] == 0) d[s.below(3)] = s.sign();
+      if (r.precision == text::Precision::float32)
+        fill_far_origin<float>(s, d, v);
+      else
+        fill_far_origin<double>(s, d, v);
+      break;
+    case Category::subnormal_direction: {
+      // Components up to 2^digits times the smallest subnormal and t up to the largest
+      // value: t d is a few cells, and quotients lie beyond the corrected rounding's range.
+      const bool float_ray = r.precision == text::Precision::float32;
+      const int lowest = float_ray ? -149 : -1074;
+      const double digits = float_ray ? 0x1p23 : 0x1p52;
+      const double largest = float_ray ? std::numeric_limits<float>::max() : std::numeric_limits<double>::max();
+      for (int a = 0; a < 3; ++a) {
+        o[a] = s.coin() ? nudged(s, s.between(-16, 16) * 0.5) : s.uniform(-16, 16);
+        d[a] = s.below(4) == 0 ? 0.0 : s.sign() * std::ldexp(std::floor(s.unit() * digits) + 1, lowest);
+      }
+      d[s.below(3)] = s.sign() * std::ldexp(std::floor((1 + s.unit()) * digits / 2), lowest);
+      t1 = largest * (0.5 + 0.5 * s.unit());
+      t0 = s.coin() ? 0.0 : t1 * s.unit();
+      break;
+    }
+    case Category::product_extremes: {
+      r.precision = text::Precision::float64;  // float products never leave the range
+      const auto range = static_cast<testing::ProductRange>(s.below(3));
+      const std::uint64_t e = (std::uint64_t{1} << 52) + 1 + 2 * (s.next() >> 15);  // odd, < 2^54 / 3
+      copy_ray(testing::near_tie_ray(range, e, s.coin(), s.coin(), s.between(-16, 16), s.between(-16, 16) * 0.5), v);
+      const int rotation = s.below(3);
+      std::rotate(&v[0], &v[rotation], &v[3]);
+      std::rotate(&v[3], &v[3 + rotation], &v[6]);
+      break;
+    }
     case Category::case_file: break;  // never drawn: case files supply their own rays
     case Category::invalid: {
       for (int a = 0; a < 3; ++a) o[a] = s.uniform(-8, 8);

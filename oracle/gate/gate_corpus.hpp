@@ -24,9 +24,12 @@ enum class Category : std::uint8_t {
   boundary_plane,     ///< lying in a boundary plane (d = ±0 on that axis)
   degenerate,         ///< t0 == t1, and -0.0 components
   invalid,            ///< NaN, inf, zero direction, t0 > t1, indices beyond int32
+  far_origin,         ///< |o| up to 2^60 (2^30 in float) brought back by t0, t1 near 2^60
+  subnormal_direction,///< subnormal direction components over t near the largest value
+  product_extremes,   ///< double near-ties whose cross products underflow or overflow
   case_file,          ///< a kept hard case (oracle/cases), in every grid and precision
 };
-inline constexpr int category_count = 12;
+inline constexpr int category_count = 15;
 
 /// The name of a category in tables and reports.
 const char* category_name(Category category);
