@@ -4,6 +4,7 @@ include(GoogleTest)
 # One executable for the library's unit tests: each file tests one idea.
 add_executable(celldda_tests
   contract_examples_test.cpp
+  error_free_test.cpp
   exact_accumulator_test.cpp
   exact_signs_test.cpp
   fast_worst_cases_test.cpp

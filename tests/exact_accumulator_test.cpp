@@ -53,6 +53,26 @@ TEST(ExactAccumulator, SpecialValues) {
   }
 }
 
+TEST(ExactAccumulator, KeepsTheLowestBitsOfEveryTerm) {
+  // (1 + 2^-52)^2 = 1 + 2^-51 + 2^-104: the last bit sits in the product's lowest word.
+  const double a = 1 + 0x1p-52;
+  for (int scale : {0, 1, -2}) {
+    ExactAccumulator sum;
+    sum.add_product(a, a, scale);
+    sum.add(-(1 + 0x1p-51), scale);
+    EXPECT_EQ(sum.sign(), 1) << "scale " << scale;
+    sum.add(-0x1p-104, scale);
+    EXPECT_EQ(sum.sign(), 0) << "scale " << scale;
+  }
+  // The same at the bottom of the range: products of subnormals, 2^-2148 apart.
+  ExactAccumulator sum;
+  sum.add_product(0x3p-1074, 0x5p-1074);
+  sum.add_product(-0x1p-1074, 0xfp-1074);
+  EXPECT_EQ(sum.sign(), 0);
+  sum.add_product(0x1p-1074, 0x1p-1074);
+  EXPECT_EQ(sum.sign(), 1);
+}
+
 TEST(ExactAccumulator, ScaledIntegerSumsOfProducts) {
   const unsigned seed = 20261213;
   std::printf("seed %u\n", seed);

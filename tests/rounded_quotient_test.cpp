@@ -56,6 +56,31 @@ TEST(RoundedQuotient, DoubleSubnormalAndHugeQuotients) {
   EXPECT_EQ(rounded<double>(0x1p1000, 0x1p940, 0x1p-20), 0x1p1020);
 }
 
+TEST(RoundedQuotient, DoubleCorrectionUsesTheLowPart) {
+  // n.hi / d alone rounds to the neighbour: the low part moves n / d across a midpoint.
+  // Found by a seeded search over numerators n = hi + lo near a midpoint times d, checked in
+  // rationals.
+  EXPECT_EQ(rounded<double>(0x1.74eb08cd77848p+3, 0x1.d2bdef0fd1a43p-51, 0x1.cb91ce3618240p+0),
+            0x1.9f767c482c9b1p+2);
+  EXPECT_EQ(rounded<double>(0x1.93e961db3e43fp-11, -0x1.0000000000002p-65, 0x1.8p-1),
+            0x1.0d46413cd42d4p-10);
+  EXPECT_EQ(rounded<double>(0x1.d3396803975c3p-4, -0x1.0000000000002p-58, 0x1.8p-1),
+            0x1.377b9aad0f92cp-3);
+}
+
+TEST(RoundedQuotient, DoubleCorrectionFallsBackNearMidpoints) {
+  // n / d a few units of lo's last place from a midpoint: the corrected sum q0 + c, off by
+  // its own rounding errors, lands on the wrong side, so only the exact search is right.
+  PathCounts counts;
+  const auto rounded_counted = [&](double hi, double lo, double d) {
+    return round_quotient<double>({hi, lo}, d, 1 / d, counts);
+  };
+  EXPECT_EQ(rounded_counted(0x1.19e8772bf1648p-15, 0x1.0000000000001p-71, 0x1.4p+0), 0x1.c30d8b79823a7p-16);
+  EXPECT_EQ(rounded_counted(0x1.c5c2c1bd2ab69p-9, 0x1.ffffffffffffep-64, 0x1.8p-1), 0x1.2e81d67e1c79bp-8);
+  EXPECT_EQ(rounded_counted(0x1.46e7080e7295cp+8, 0x1.7ffffffffffffp-46, 0x1.4p+2), 0x1.0585a00b8ede3p+6);
+  EXPECT_EQ(counts.rounding_fallbacks, 3u);
+}
+
 template <class T>
 void compare_paths_on_random_quotients(unsigned seed, double fast_share_at_least) {
   std::printf("seed %u\n", seed);
