@@ -1,7 +1,7 @@
 // Exact mode decides near-ties right where the cross products of its tie comparison
 // underflow or overflow in double (product_extreme_ray): the rounded crossing times are equal,
 // the exact ones differ by a relative 2^-54, and two_product alone would call them a tie.
-// Float rays need no such guard (their double products lie in [2^-298, 2^256]); the case
+// Float rays need no such guard (their double products lie in [2^-298, 2^257)); the case
 // file oracle/cases/tie_guard.txt holds float near-ties at float's small values.
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
