@@ -28,3 +28,8 @@ celldda_fuzz_packages=(clang libclang-rt-14-dev)
 # The benchmarks, their OpenVDB and NanoVDB baselines and the report's plot.
 celldda_bench_packages=(libbenchmark-dev libopenvdb-dev libnanovdb-dev libtbb-dev
   libboost-iostreams-dev gnuplot-nox python3)
+# The coverage report (scripts/coverage).
+celldda_coverage_packages=(gcovr)
+# The mutation campaign (scripts/mutants): the script, patches, and a compiler cache that makes
+# rebuilding restored files a copy.
+celldda_mutants_packages=(python3 git ccache)

@@ -1,0 +1,345 @@
+#!/usr/bin/env python3
+"""celldda's mutation campaign: scripts/mutants runs it (see that file for the options).
+
+Each patch in the mutants folder is one change to lib/ (tests/mutants/README.md has the format).
+The campaign keeps a scratch copy of the working tree and one build folder in it, applies the
+patches one at a time to that copy, builds and runs the default tests (those of
+`ctest --preset release`) against each, and restores the file afterwards.
+
+A mutant is killed when a test fails (a timeout counts: a hang is observable). To be fast, a
+mutant's tests run in stages, cheapest build first, and a mutant's run stops after the stage
+that killed it; the report names every test of that stage that failed. A mutant that survives
+all stages ran every default test. Exit status: 0 when every mutant was killed or is marked
+equivalent with a reason, 1 when any other survived, 2 for an error (bad arguments, a patch
+that does not apply or does not build, an unmarked-equivalent mutant that is killed, or a
+baseline that fails without any mutant).
+"""
+
+import argparse
+import filecmp
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+import xml.etree.ElementTree as ElementTree
+from dataclasses import dataclass, field
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+# Stages in order: the targets a stage builds and the binaries (relative to the build folder)
+# whose tests it runs. A test belongs to the last stage whose binaries its command names, or to
+# the final stage, which builds everything and runs the rest: every default test runs in
+# exactly one stage, and only after its binaries were rebuilt for the mutant.
+STAGES = [
+    ("unit", ["celldda_tests", "celldda_tool", "celldda_allocation_test"],
+     ["tests/celldda_tests", "tools/celldda", "tests/celldda_allocation_test"]),
+    ("gate", ["celldda-gate", "celldda-oracle"],
+     ["oracle/gate/celldda-gate", "oracle/celldda-oracle"]),
+    ("props", ["celldda_props", "fuzz_trace_robust", "fuzz_trace_vs_oracle", "fuzz_trace_text"],
+     ["props/celldda_props", "fuzz-replay/fuzz_trace_robust", "fuzz-replay/fuzz_trace_vs_oracle",
+      "fuzz-replay/fuzz_trace_text"]),
+]
+FINAL_STAGE = "rest"
+
+
+@dataclass
+class Mutant:
+    """One patch file: the rule it breaks and, when it cannot change behaviour, why."""
+    path: str
+    description: str
+    equivalent: str = ""
+    outcome: str = ""                           # killed, survived, error
+    detail: str = ""                            # the stage that killed it, or the error
+    killers: list = field(default_factory=list)
+    seconds: float = 0.0
+
+    @property
+    def name(self):
+        return os.path.basename(self.path)[: -len(".patch")]
+
+
+class CampaignError(Exception):
+    """A failure of the campaign itself, not a verdict on a mutant."""
+
+
+def log(message):
+    print(message, flush=True)
+
+
+def run(command, cwd, quiet=True, check=True):
+    """Runs a command; its output goes to the caller only when it fails (or quiet is False)."""
+    result = subprocess.run(command, cwd=cwd, text=True, stdout=subprocess.PIPE if quiet else None,
+                            stderr=subprocess.STDOUT if quiet else None)
+    if check and result.returncode != 0:
+        raise CampaignError("`%s` failed (exit %d)%s" % (" ".join(command), result.returncode,
+                            ":\n" + result.stdout[-4000:] if quiet and result.stdout else ""))
+    return result
+
+
+def read_mutant(path):
+    """Reads the `Mutant:` and `Equivalent:` lines before the diff."""
+    description, equivalent, marked = "", "", False
+    with open(path, encoding="utf-8") as f:
+        for line in f:
+            if line.startswith("--- ") or line.startswith("diff "):
+                break
+            if line.startswith("Mutant:"):
+                description = line[len("Mutant:"):].strip()
+            elif line.startswith("Equivalent:"):
+                marked, equivalent = True, line[len("Equivalent:"):].strip()
+    if not description:
+        raise CampaignError("%s has no `Mutant: <the rule it breaks>` line" % path)
+    if marked and not equivalent:
+        raise CampaignError("%s is marked Equivalent without a reason" % path)
+    return Mutant(path, description, equivalent)
+
+
+def patched_files(patch):
+    """The files a patch changes (its `+++ b/...` lines)."""
+    with open(patch, encoding="utf-8") as f:
+        return [line[len("+++ b/"):].strip() for line in f if line.startswith("+++ b/")]
+
+
+class Campaign:
+    def __init__(self, args):
+        self.args = args
+        self.work = os.path.abspath(args.work)
+        self.source = os.path.join(self.work, "src")
+        self.build = os.path.join(self.source, "build")     # the release preset's folder
+        self.lock = os.environ.get("CELLDDA_BUILD_LOCK", "")
+        # The scratch copy may lie inside the project's own worktree (build-mutants/ does): git
+        # must not find that repository, or it would apply patches relative to its top.
+        self.git_apply = ["git", "apply"]
+        os.environ["GIT_CEILING_DIRECTORIES"] = self.work
+        self.stage_tests = {}                                 # stage name -> [(number, name)]
+        self.timeout = 0
+        self.durations = {}                                   # test name -> seconds
+
+    # --- the scratch copy --------------------------------------------------------------------
+
+    def sync(self):
+        """Makes the scratch copy equal the working tree (tracked and unignored files). Only
+        changed files are rewritten, so the build folder rebuilds only what changed."""
+        listing = run(["git", "ls-files", "-z", "--cached", "--others", "--exclude-standard"],
+                      ROOT).stdout
+        for relative in filter(None, listing.split("\0")):
+            self.restore(relative)
+
+    def restore(self, relative):
+        original = os.path.join(ROOT, relative)
+        copy = os.path.join(self.source, relative)
+        if not os.path.isfile(original):
+            return
+        if os.path.isfile(copy) and filecmp.cmp(original, copy, shallow=False):
+            return
+        os.makedirs(os.path.dirname(copy), exist_ok=True)
+        shutil.copyfile(original, copy)   # a fresh mtime: the build sees the change
+        shutil.copymode(original, copy)
+
+    # --- building and testing ----------------------------------------------------------------
+
+    def configure(self):
+        if os.path.isfile(os.path.join(self.build, "build.ninja")):
+            return
+        command = ["cmake", "--preset", "release"]
+        if shutil.which("ccache"):
+            # Restoring a file after a mutant rebuilds its dependents: ccache makes that a copy.
+            command.append("-DCMAKE_CXX_COMPILER_LAUNCHER=ccache")
+        run(command, self.source)
+
+    def compile(self, targets):
+        command = ["cmake", "--build", self.build, "-j", str(self.args.jobs)]
+        if targets:
+            command += ["--target"] + targets
+        if self.lock:
+            command = ["flock", self.lock] + command
+        return run(command, self.source, check=False)
+
+    def list_tests(self):
+        """Assigns every selected default test to its stage, by the binaries its command runs."""
+        listing = json.loads(run(["ctest", "--test-dir", self.build, "--show-only=json-v1"],
+                                 self.source).stdout)
+        selected = re.compile(self.args.tests) if self.args.tests else None
+        names = [stage[0] for stage in STAGES] + [FINAL_STAGE]
+        self.stage_tests = {name: [] for name in names}
+        for number, test in enumerate(listing["tests"], 1):
+            if selected and not selected.search(test["name"]):
+                continue
+            tokens = test.get("command") or []
+            stage = FINAL_STAGE
+            for name, _, binaries in STAGES:
+                paths = [os.path.join(self.build, b) for b in binaries]
+                # A binary runs as the command or as a -DTOOL=<path> of a cmake -P check.
+                if any(t == p or t.endswith("=" + p) for t in tokens for p in paths):
+                    stage = name
+            self.stage_tests[stage].append((number, test["name"]))
+        if not any(self.stage_tests.values()):
+            raise CampaignError("no default test matches --tests %s" % self.args.tests)
+
+    def run_stage(self, stage, timeout):
+        """Runs a stage's tests; returns the names of those that failed (timeouts included)."""
+        tests = self.stage_tests[stage]
+        if not tests:
+            return []
+        junit = os.path.join(self.work, "ctest-%s.xml" % stage)
+        if os.path.exists(junit):
+            os.remove(junit)
+        command = ["ctest", "--test-dir", self.build, "-j", str(self.args.jobs),
+                   "--output-junit", junit, "-I", "0,0,0," + ",".join(str(n) for n, _ in tests)]
+        if timeout:
+            command += ["--timeout", str(timeout)]
+        run(command, self.source, check=False)
+        if not os.path.isfile(junit):
+            raise CampaignError("ctest wrote no results for stage %s" % stage)
+        failed, seen = [], set()
+        for case in ElementTree.parse(junit).getroot().iter("testcase"):
+            seen.add(case.get("name"))
+            if case.get("status") == "fail" or case.find("failure") is not None:
+                failed.append(case.get("name"))
+            self.durations[case.get("name")] = float(case.get("time") or 0)
+        missing = [name for _, name in tests if name not in seen]
+        if missing:
+            raise CampaignError("ctest did not run %s" % ", ".join(missing))
+        return failed
+
+    def stages(self):
+        return [(name, targets) for name, targets, _ in STAGES] + [(FINAL_STAGE, [])]
+
+    # --- the campaign ------------------------------------------------------------------------
+
+    def baseline(self):
+        """Builds everything and runs every selected test without a mutant: they must pass, or
+        a failure would be blamed on each mutant. Their times set the per-test timeout."""
+        log("celldda mutants: building the unmutated copy in %s" % self.build)
+        self.configure()
+        built = self.compile([])
+        if built.returncode != 0:
+            raise CampaignError("the unmutated copy does not build:\n" + built.stdout[-4000:])
+        self.list_tests()
+        started = time.monotonic()
+        for stage, _ in self.stages():
+            failed = self.run_stage(stage, 0)
+            if failed:
+                raise CampaignError("without any mutant these tests fail: " + ", ".join(failed))
+        slowest = max(self.durations.values(), default=0)
+        # A mutant that only slows a test down is not what the campaign looks for, one that loops
+        # forever is (a kill). Other jobs on the machine can slow a test several times over, so
+        # the limit is ten times the slowest test here, and at least a minute.
+        self.timeout = max(60, int(10 * slowest) + 1)
+        log("celldda mutants: %d tests pass unmutated in %.0f s (timeout per test %d s)" %
+            (sum(len(t) for t in self.stage_tests.values()), time.monotonic() - started,
+             self.timeout))
+
+    def run_mutant(self, mutant):
+        started = time.monotonic()
+        files = patched_files(mutant.path)
+        check = run(self.git_apply + ["--check", mutant.path], self.source, check=False)
+        if check.returncode != 0 or not files:
+            mutant.outcome, mutant.detail = "error", "the patch does not apply: " + check.stdout.strip()
+            return
+        try:
+            run(self.git_apply + [mutant.path], self.source)
+            for stage, targets in self.stages():
+                if not self.stage_tests[stage]:
+                    continue
+                built = self.compile(targets)
+                if built.returncode != 0:
+                    mutant.outcome = "error"
+                    mutant.detail = "the mutant does not build (stage %s)" % stage
+                    return
+                failed = self.run_stage(stage, self.timeout)
+                if failed:
+                    mutant.outcome, mutant.detail, mutant.killers = "killed", stage, failed
+                    return
+            mutant.outcome = "survived"
+        finally:
+            for relative in files:
+                self.restore(relative)
+            mutant.seconds = time.monotonic() - started
+
+    def report(self, mutants, seconds):
+        lines = []
+        for m in mutants:
+            if m.outcome == "killed":
+                verdict = "KILLED   (stage %s) by %s" % (m.detail, ", ".join(m.killers))
+                if m.equivalent:
+                    verdict += "  -- but it is marked equivalent: the mark is wrong"
+            elif m.outcome == "survived":
+                verdict = ("EQUIVALENT (survived: %s)" % m.equivalent if m.equivalent
+                           else "SURVIVED")
+            else:
+                verdict = "ERROR    " + m.detail
+            lines.append("%-48s %5.0f s  %s\n    breaks: %s" % (m.name, m.seconds, verdict,
+                                                                m.description))
+        killed = sum(m.outcome == "killed" for m in mutants)
+        equivalent = sum(m.outcome == "survived" and bool(m.equivalent) for m in mutants)
+        survivors = [m.name for m in mutants if m.outcome == "survived" and not m.equivalent]
+        errors = [m.name for m in mutants if m.outcome == "error" or
+                  (m.outcome == "killed" and m.equivalent)]
+        judged = len(mutants) - equivalent
+        lines.append("")
+        lines.append("mutation score: %d of %d non-equivalent mutants killed (%.1f%%); "
+                     "%d marked equivalent; %d survived; %d errors; %.1f min" %
+                     (killed, judged, 100.0 * killed / judged if judged else 100.0, equivalent,
+                      len(survivors), len(errors), seconds / 60))
+        if survivors:
+            lines.append("survivors: " + ", ".join(survivors))
+        if errors:
+            lines.append("errors: " + ", ".join(errors))
+        text = "\n".join(lines) + "\n"
+        with open(os.path.join(self.work, "mutants-report.txt"), "w", encoding="utf-8") as f:
+            f.write(text)
+        log("\n" + text + "(written to %s)" % os.path.join(self.work, "mutants-report.txt"))
+        if errors:
+            return 2
+        return 1 if survivors else 0
+
+
+def parse_arguments():
+    parser = argparse.ArgumentParser(prog="scripts/mutants", description=(
+        "Applies each lib/ mutant (tests/mutants/*.patch) to a scratch copy, builds it and runs "
+        "the default tests; reports killed and surviving mutants and the tests that killed each."))
+    parser.add_argument("--mutants", default=os.path.join(ROOT, "tests", "mutants"),
+                        help="folder of patch files (default tests/mutants)")
+    parser.add_argument("--only", action="append", default=[],
+                        help="run only mutants whose file name contains this (repeatable)")
+    parser.add_argument("--tests", default="",
+                        help="run only the default tests whose name matches this regex")
+    parser.add_argument("--work", default=os.path.join(ROOT, "build-mutants"),
+                        help="scratch copy and its build folder (default build-mutants/)")
+    parser.add_argument("--jobs", type=int, default=2, help="parallel builds and tests (default 2)")
+    return parser.parse_args()
+
+
+def main():
+    args = parse_arguments()
+    if args.jobs < 1 or not os.path.isdir(args.mutants):
+        print("scripts/mutants: --jobs must be positive and --mutants a folder", file=sys.stderr)
+        return 2
+    try:
+        patches = sorted(os.path.join(args.mutants, f) for f in os.listdir(args.mutants)
+                         if f.endswith(".patch") and (not args.only or any(o in f for o in args.only)))
+        if not patches:
+            print("scripts/mutants: no mutant selected in %s" % args.mutants, file=sys.stderr)
+            return 2
+        mutants = [read_mutant(p) for p in patches]
+        campaign = Campaign(args)
+        started = time.monotonic()
+        os.makedirs(campaign.source, exist_ok=True)
+        campaign.sync()
+        campaign.baseline()
+        for i, mutant in enumerate(mutants, 1):
+            campaign.run_mutant(mutant)
+            log("[%d/%d] %s: %s %s" % (i, len(mutants), mutant.name, mutant.outcome,
+                                       ", ".join(mutant.killers) or mutant.detail))
+        return campaign.report(mutants, time.monotonic() - started)
+    except CampaignError as error:
+        print("scripts/mutants: %s" % error, file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())
