@@ -4,12 +4,17 @@ include(GoogleTest)
 # One executable for the library's unit tests: each file tests one idea.
 add_executable(celldda_tests
   contract_examples_test.cpp
+  enum_names_test.cpp
   exact_accumulator_test.cpp
   exact_signs_test.cpp
+  fast_mode_subnormal_direction_test.cpp
   hand_worked_test.cpp
   invariance_test.cpp
+  product_exactness_test.cpp
   rejection_test.cpp
-  rounded_quotient_test.cpp)
+  rounded_quotient_test.cpp
+  rounding_fallback_test.cpp
+  time_scaling_extremes_test.cpp)
 target_link_libraries(celldda_tests PRIVATE celldda::celldda celldda_project_options GTest::gtest_main)
 target_include_directories(celldda_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(celldda_tests PRIVATE
