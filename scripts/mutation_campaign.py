@@ -16,6 +16,7 @@ baseline that fails without any mutant).
 """
 
 import argparse
+import fcntl
 import filecmp
 import json
 import os
@@ -117,6 +118,7 @@ class Campaign:
         self.stage_tests = {}                                 # stage name -> [(number, name)]
         self.timeout = 0
         self.durations = {}                                   # test name -> seconds
+        self.lock_wait = 0.0                                  # seconds spent waiting to build
 
     # --- the scratch copy --------------------------------------------------------------------
 
@@ -154,9 +156,18 @@ class Campaign:
         command = ["cmake", "--build", self.build, "-j", str(self.args.jobs)]
         if targets:
             command += ["--target"] + targets
-        if self.lock:
-            command = ["flock", self.lock] + command
-        return run(command, self.source, check=False)
+        if not self.lock:
+            return run(command, self.source, check=False)
+        # Builds shared with other jobs wait for the lock; the wait is reported apart, since it
+        # measures the other jobs, not the campaign.
+        with open(self.lock, "a") as lock:
+            waiting = time.monotonic()
+            fcntl.flock(lock, fcntl.LOCK_EX)
+            self.lock_wait += time.monotonic() - waiting
+            try:
+                return run(command, self.source, check=False)
+            finally:
+                fcntl.flock(lock, fcntl.LOCK_UN)
 
     def list_tests(self):
         """Assigns every selected default test to its stage, by the binaries its command runs."""
@@ -261,6 +272,7 @@ class Campaign:
             mutant.seconds = time.monotonic() - started
 
     def report(self, mutants, seconds):
+        """Prints and writes the verdicts; returns the exit status."""
         lines = []
         for m in mutants:
             if m.outcome == "killed":
@@ -282,9 +294,10 @@ class Campaign:
         judged = len(mutants) - equivalent
         lines.append("")
         lines.append("mutation score: %d of %d non-equivalent mutants killed (%.1f%%); "
-                     "%d marked equivalent; %d survived; %d errors; %.1f min" %
+                     "%d marked equivalent; %d survived; %d errors; %.1f min (%.1f min of it "
+                     "waiting for the build lock)" %
                      (killed, judged, 100.0 * killed / judged if judged else 100.0, equivalent,
-                      len(survivors), len(errors), seconds / 60))
+                      len(survivors), len(errors), seconds / 60, self.lock_wait / 60))
         if survivors:
             lines.append("survivors: " + ", ".join(survivors))
         if errors:

@@ -26,13 +26,16 @@ foreach(convention cell node)
 endforeach()
 tool_test(mixed_input_from_stdin 1 ARGS trace --convention=node
   INPUT ${here}/mixed_input.txt EXPECTED ${here}/mixed_expected.txt)
-# The cap in every mode and precision (the tool counts, then prints, each through trace()):
-# on this ray all three modes list the same first entries.
+# Every mode and precision, cut by the cap and whole (the tool counts, then prints, each
+# through trace()): on this ray all three modes list the same 1000 entries.
 foreach(mode exact seed fast)
   foreach(precision double float)
     tool_test(truncated_at_cap.${mode}.${precision} 1
       ARGS trace --mode ${mode} --precision ${precision} --max-cells 3 ${here}/long_ray.txt
       EXPECTED ${here}/long_expected.txt)
+    tool_test(whole_list.${mode}.${precision} 0
+      ARGS trace --mode ${mode} --precision ${precision} ${here}/long_ray.txt
+      MATCH "^ray 0 1000\n0 0 0 0x0p\\+0 0x1p-1\n.*\n999 0 0 0x1.f34p\\+9 0x1.f38p\\+9\n$")
   endforeach()
 endforeach()
 tool_test(level_and_mode_options 0 ARGS trace --level 3 --mode fast --precision float ${here}/long_ray.txt
