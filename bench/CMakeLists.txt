@@ -2,10 +2,10 @@
 # (celldda-bench), their errors against the exact oracle (celldda-bench-errors), and the
 # allocation check (a ctest test). scripts/bench builds and runs them and writes the report.
 find_package(benchmark REQUIRED)
-list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
-find_package(OpenVDB REQUIRED)
-# NanoVDB (libnanovdb-dev) is header-only and installs no CMake package.
-find_path(NANOVDB_INCLUDE_DIR nanovdb/util/HDDA.h REQUIRED)
+# OpenVDB and NanoVDB come through the peers' drivers (peers/CMakeLists.txt).
+if(NOT TARGET celldda_peer_drivers)
+  message(FATAL_ERROR "the benchmarks need OpenVDB and NanoVDB (libopenvdb-dev, libnanovdb-dev)")
+endif()
 
 # Every traversal, one translation unit each: OpenVDB's and NanoVDB's headers stay apart.
 add_library(celldda_bench_implementations STATIC
@@ -13,10 +13,9 @@ add_library(celldda_bench_implementations STATIC
   baselines_openvdb.cpp
   baselines_nanovdb.cpp)
 target_include_directories(celldda_bench_implementations PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_include_directories(celldda_bench_implementations SYSTEM PRIVATE ${NANOVDB_INCLUDE_DIR})
 target_link_libraries(celldda_bench_implementations
   PUBLIC celldda::celldda benchmark::benchmark
-  PRIVATE celldda_project_options OpenVDB::openvdb)
+  PRIVATE celldda_project_options celldda_peer_drivers)
 # NanoVDB's DDA and HDDA leave mDelta unset on an axis with a zero direction, an axis they never
 # step; GCC sees the read through the inlining and warns about NanoVDB's code, not ours.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

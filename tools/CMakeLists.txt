@@ -5,3 +5,7 @@ if(CELLDDA_INSTALL)
   install(TARGETS celldda_tool RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 target_compile_definitions(celldda_tool PRIVATE CELLDDA_VERSION="${PROJECT_VERSION}")
+# OpenVDB's and NanoVDB's traversals as --mode openvdb-dda, nanovdb-dda, nanovdb-hdda.
+if(TARGET celldda_peers)
+  target_link_libraries(celldda_tool PRIVATE celldda_peers)
+endif()

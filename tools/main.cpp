@@ -3,6 +3,9 @@
 #include <cstring>
 
 #include "trace_command.hpp"
+#ifdef CELLDDA_HAVE_PEERS
+#include "celldda_peers/peers.hpp"
+#endif
 
 namespace {
 
@@ -32,6 +35,12 @@ int main(int argc, char** argv) {
   }
   if (std::strcmp(command, "--version") == 0) {
     std::puts("celldda " CELLDDA_VERSION);
+#ifdef CELLDDA_HAVE_PEERS
+    for (celldda::peers::Peer peer : celldda::peers::all_peers)
+      std::printf("mode %s: %s\n", celldda::peers::peer_name(peer), celldda::peers::peer_library(peer));
+#else
+    std::puts("built without OpenVDB and NanoVDB: no peer modes");
+#endif
     return 0;
   }
   if (std::strcmp(command, "trace") == 0) return celldda::tool::run_trace(argc - 2, argv + 2);

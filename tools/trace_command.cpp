@@ -12,6 +12,9 @@
 #include "celldda/trace.hpp"
 #include "celldda/trace_text.hpp"
 #include "line_reader.hpp"
+#ifdef CELLDDA_HAVE_PEERS
+#include "celldda_peers/peers.hpp"
+#endif
 
 namespace celldda::tool {
 
@@ -34,6 +37,10 @@ const char* const trace_usage =
     "                           seed: OpenVDB's math::DDA on the origin + 1/2 (baseline);\n"
     "                           fast: exact ends, times from 1/d, no exact fallback.\n"
     "                           Default exact.\n"
+    "                           openvdb-dda, nanovdb-dda, nanovdb-hdda: OpenVDB's\n"
+    "                           math::DDA, NanoVDB's DDA and HDDA themselves (node: the\n"
+    "                           ray as it is; cell: the origin + 1/2 in the ray's precision),\n"
+    "                           levels 0..12, when built with them ('celldda --version').\n"
     "  --level L                block level, edge 2^L voxels, 0..31; i j k is then the\n"
     "                           block origin. Default 0.\n"
     "  --max-cells N            cap on the entries printed per ray, N >= 1. Default 1000000.\n"
@@ -45,6 +52,10 @@ struct TraceOptions {
   Grid grid;
   text::Precision precision = text::Precision::float64;
   Mode mode = Mode::exact;
+#ifdef CELLDDA_HAVE_PEERS
+  bool use_peer = false;  ///< trace with `peer` instead of `mode`
+  peers::Peer peer = peers::Peer::openvdb_dda;
+#endif
   std::uint64_t max_cells = 1000000;
   std::vector<std::string> inputs;
 };
@@ -102,8 +113,16 @@ int parse_arguments(int argc, char** argv, TraceOptions& options) {
       else if (value == "float") options.precision = text::Precision::float32;
       else return bad_arguments("--precision takes double or float, not ", value.c_str());
     } else if (arg == "--mode") {
+#ifdef CELLDDA_HAVE_PEERS
+      options.use_peer = peers::parse_peer(value.c_str(), options.peer);
+      if (!options.use_peer && !parse_mode(value.c_str(), options.mode))
+        return bad_arguments(
+            "--mode takes exact, seed, fast, openvdb-dda, nanovdb-dda or nanovdb-hdda, not ", value.c_str());
+#else
       if (!parse_mode(value.c_str(), options.mode))
-        return bad_arguments("--mode takes exact, seed or fast, not ", value.c_str());
+        return bad_arguments("--mode takes exact, seed or fast (built without OpenVDB and NanoVDB), not ",
+                             value.c_str());
+#endif
     } else if (arg == "--level") {
       std::uint64_t level = 0;
       if (!parse_unsigned(value.c_str(), 0, max_level, level))
@@ -116,24 +135,33 @@ int parse_arguments(int argc, char** argv, TraceOptions& options) {
       return bad_arguments("unknown option ", arg.c_str());
     }
   }
+#ifdef CELLDDA_HAVE_PEERS
+  if (options.use_peer && options.grid.level > peers::max_peer_level)
+    return bad_arguments("the peer modes trace levels 0 to 12, not ", std::to_string(options.grid.level).c_str());
+#endif
   if (options.inputs.empty()) options.inputs.push_back("-");
   return -1;
 }
 
 // Prints one ray's answer; true when it was traced whole. The header carries the entry count,
 // so a first pass counts and a second prints: a long ray streams instead of being stored.
+template <class T, class Sink>
+TraceResult trace_with(const TraceOptions& options, const Ray<T>& ray, Sink&& sink) {
+#ifdef CELLDDA_HAVE_PEERS
+  if (options.use_peer) return peers::trace_peer_with(options.peer, ray, options.grid, options.max_cells, sink);
+#endif
+  return trace(ray, options.grid, options.mode, options.max_cells, sink);
+}
+
 template <class T>
 bool trace_ray(const TraceOptions& options, std::uint64_t n, const Ray<T>& ray) {
-  const TraceResult counted = trace(ray, options.grid, options.mode, options.max_cells,
-                                    [](const Entry<T>&) {});
+  const TraceResult counted = trace_with(options, ray, [](const Entry<T>&) {});
   if (counted.error != RayError::none) {
     text::print_error(stdout, n, describe(counted.error));
     return false;
   }
   text::print_header(stdout, n, counted.entries, counted.truncated);
-  trace(ray, options.grid, options.mode, options.max_cells, [](const Entry<T>& e) {
-    text::print_entry(stdout, e.ijk, e.t_enter, e.t_exit);
-  });
+  trace_with(options, ray, [](const Entry<T>& e) { text::print_entry(stdout, e.ijk, e.t_enter, e.t_exit); });
   return !counted.truncated;
 }
 

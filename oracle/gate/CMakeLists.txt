@@ -1,12 +1,21 @@
 # celldda-gate: the library's modes against the oracle on a seeded corpus of hard rays.
 add_executable(celldda-gate
+  answer_stream.cpp
+  candidate.cpp
+  candidate_process.cpp
   case_files.cpp
+  ci_outputs.cpp
   comparison.cpp
   failure_report.cpp
   gate_corpus.cpp
   gate_main.cpp
+  shrink.cpp
   tally.cpp)
 target_link_libraries(celldda-gate PRIVATE celldda_oracle celldda_project_options)
+# OpenVDB's and NanoVDB's traversals as built-in candidates, when found.
+if(TARGET celldda_peers)
+  target_link_libraries(celldda-gate PRIVATE celldda_peers)
+endif()
 find_package(Threads REQUIRED)
 target_link_libraries(celldda-gate PRIVATE Threads::Threads)
 # The reproduction line a failure prints names the two tools by their built paths.

@@ -103,6 +103,12 @@ Comparison compare(const LibraryAnswer<T>& library, const RoundedAnswer<T>& orac
   return c;
 }
 
+Comparison faulted(Fault fault) {
+  Comparison c;
+  c.fault = fault;
+  return c;
+}
+
 template RoundedAnswer<float> round_answer<float>(const oracle::Answer&);
 template RoundedAnswer<double> round_answer<double>(const oracle::Answer&);
 template Comparison compare<float>(const LibraryAnswer<float>&, const RoundedAnswer<float>&);

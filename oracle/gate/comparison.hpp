@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "answer_stream.hpp"
 #include "celldda/trace.hpp"
 #include "celldda_oracle/oracle.hpp"
 
@@ -43,7 +44,11 @@ struct Comparison {
   bool times_compared = false;       ///< the positive-length lists match, so times align
   std::uint64_t worst_ulps = 0;      ///< largest time error there, in ulps of T
   std::size_t first_difference = 0;  ///< entry index of the first difference
+  Fault fault = Fault::none;         ///< an outside candidate's answer was unparsable or missing
 };
+
+/// The comparison of an answer that could not be read: nothing about it is identical.
+Comparison faulted(Fault fault);
 
 template <class T>
 Comparison compare(const LibraryAnswer<T>& library, const RoundedAnswer<T>& oracle);

@@ -1,21 +1,27 @@
 // How a user turns the stepping of OpenVDB's or NanoVDB's node DDA into the contract's entry
 // list (voxel, t_enter, t_exit): the loop `do { ... } while (dda.step())` their ray marchers
 // use, with the first voxel entered at t0, each step's time() as the exit of one voxel and the
-// entry of the next, and the last voxel left at t1.
+// entry of the next, and the last voxel left at t1. The one adapter the benchmarks, the
+// `celldda trace` peer modes and the gate share.
 #pragma once
 
 #include <cstdint>
 
 #include "celldda/ray.hpp"
-#include "implementations.hpp"
 
-namespace celldda::bench {
+namespace celldda::peers {
+
+/// What driving one ray did.
+struct Driven {
+  std::uint64_t entries = 0;  ///< entries passed to the sink
+  bool truncated = false;     ///< cut at the cap
+};
 
 /// Drives an initialised `dda` (voxel(), step(), time()) over [t0, t1], at most `cap`
 /// entries; the recipes need not stop by themselves (t + tDelta == t), the cap bounds them.
 template <class T, class Dda, class Sink>
-inline Outcome drive_node_dda(Dda& dda, T t0, T t1, std::uint64_t cap, Sink&& sink) {
-  Outcome driven;
+inline Driven drive_node_dda(Dda& dda, T t0, T t1, std::uint64_t cap, Sink&& sink) {
+  Driven driven;
   T enter = t0;
   for (;;) {
     const auto& voxel = dda.voxel();
@@ -33,4 +39,4 @@ inline Outcome drive_node_dda(Dda& dda, T t0, T t1, std::uint64_t cap, Sink&& si
   }
 }
 
-}  // namespace celldda::bench
+}  // namespace celldda::peers
