@@ -19,6 +19,10 @@ if(CELLDDA_BUILD_TOOLS)
   add_subdirectory(tool)
 endif()
 add_subdirectory(package)
+add_subdirectory(peers)
+if(CELLDDA_BUILD_ORACLE AND CELLDDA_BUILD_TOOLS)
+  add_subdirectory(gate)
+endif()
 
 # Zero heap allocations per step, in every mode (bench/allocation_test.cpp).
 include(${PROJECT_SOURCE_DIR}/bench/allocation_test.cmake)

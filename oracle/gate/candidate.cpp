@@ -98,7 +98,7 @@ std::vector<CandidateAnswer<T>> outside_batch(const Candidate& candidate, Grid g
     given_up = !budget.take();
   }
   for (std::size_t i = next; i < rays.size(); ++i)
-    answers[i].detail = "no answer: candidate given up after its restarts (" + events.last + ")";
+    answers[i].detail = "no answer: candidate given up after its restarts";
   std::vector<CandidateAnswer<T>> typed_answers;
   typed_answers.reserve(rays.size());
   for (const TextAnswer& answer : answers) typed_answers.push_back(typed<T>(answer));

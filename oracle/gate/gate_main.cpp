@@ -76,7 +76,10 @@ const char* const usage =
     "                  it is killed and counted as a hang (default 60)\n"
     "  --candidate-restarts N  restarts an outside candidate gets after crashes and hangs\n"
     "                  over the run before it is given up (default 20)\n"
-    "  --shrink K      failing rays shrunk per candidate and category (default 3; 0: none)\n"
+    "  --shrink K      failing rays shrunk per candidate and category (default 3; 0: none);\n"
+    "                  the other failing cases are reported with the ray as found\n"
+    "  --shrink-evaluations N  rays tried per shrink (default 400; an outside candidate\n"
+    "                  runs one process per round of tries)\n"
     "  --junit FILE    also write JUnit XML: a test case per candidate, category, grid\n"
     "  --save-failures DIR  write each shrunk failing ray as a case file (oracle/cases/)\n"
     "  --threads K     worker threads (default: every core)\n"
@@ -100,6 +103,7 @@ struct Options {
   std::uint64_t batch = 4096;
   OutsideSettings outside;
   std::uint64_t shrink = 3;
+  std::uint64_t shrink_evaluations = 400;
   std::string junit, save_failures;
   unsigned threads = std::max(1u, std::thread::hardware_concurrency());
   std::uint64_t max_cells = 200000;
@@ -182,6 +186,8 @@ int parse(int argc, char** argv, Options& o) {
     else if (arg == "--candidate-timeout" && numeric && number > 0) o.outside.timeout_seconds = number;
     else if (arg == "--candidate-restarts" && numeric) o.outside.restarts = static_cast<std::uint64_t>(number);
     else if (arg == "--shrink" && numeric) o.shrink = static_cast<std::uint64_t>(number);
+    else if (arg == "--shrink-evaluations" && numeric && number >= 1)
+      o.shrink_evaluations = static_cast<std::uint64_t>(number);
     else if (arg == "--junit" && *value != '\0') o.junit = value;
     else if (arg == "--save-failures" && *value != '\0') o.save_failures = value;
     else if (arg == "--out") o.out = value;
@@ -338,8 +344,7 @@ Failure make_failure(const Options& o, const CaseKey& key, const CaseCounts& cou
     const EvaluateBatch evaluate = [&](const std::vector<std::array<double, 8>>& rays) {
       return shapes_of<T>(o, candidate, f.original, rays, budget);
     };
-    // 400 rays: a few dozen rounds of one kind of simplification each, a second or so per ray.
-    f.shrunk = shrink_ray(f.original.values, std::is_same_v<T, float>, f.shape, evaluate, 400);
+    f.shrunk = shrink_ray(f.original.values, std::is_same_v<T, float>, f.shape, evaluate, o.shrink_evaluations);
     f.was_shrunk = true;
   }
   BatchEvents events;
@@ -366,10 +371,20 @@ std::map<CaseKey, Failure> collect_failures(const Options& o, const Tally& total
     for (std::size_t i = 0; i < keys.size(); ++i) {
       const CaseKey& key = keys[i].second;
       const CaseCounts& counts = total.cases.at(key);
-      const bool shrink = i < o.shrink;
+      if (i >= o.shrink) {  // reported as found, without running the candidate again
+        Failure& f = failures[key];
+        f.candidate = key.candidate;
+        f.number = counts.first_failure;
+        f.original = counts.first_failing_ray;
+        f.shrunk = f.original.values;
+        f.shape = {FailureShape::Kind::fault, Fault::none};
+        f.lists = "  (lists: run the reproducing command)\n";
+        f.reproduce = reproduce_line(o.candidates[key.candidate], f.original, f.shrunk, o.max_cells);
+        continue;
+      }
       failures[key] = counts.first_failing_ray.precision == text::Precision::float32
-                          ? make_failure<float>(o, key, counts, shrink, state)
-                          : make_failure<double>(o, key, counts, shrink, state);
+                          ? make_failure<float>(o, key, counts, true, state)
+                          : make_failure<double>(o, key, counts, true, state);
     }
   }
   return failures;

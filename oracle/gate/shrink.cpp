@@ -34,7 +34,10 @@ FailureShape shape_of(const std::vector<Entry<T>>& candidate, const RoundedAnswe
 std::string describe(const FailureShape& shape) {
   using Kind = FailureShape::Kind;
   switch (shape.kind) {
-    case Kind::fault: return shape.fault == Fault::unparsable ? "answer unparsable" : "no answer";
+    case Kind::fault:
+      return shape.fault == Fault::unparsable ? "answer unparsable"
+             : shape.fault == Fault::missing  ? "no answer"
+                                              : "differs (not shrunk)";
     case Kind::rejection: return "rejection differs";
     case Kind::cell: return "first differing entry has another cell";
     case Kind::t_enter: return "first differing entry has another t_enter";

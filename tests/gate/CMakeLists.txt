@@ -1,0 +1,44 @@
+# celldda-gate with outside candidates, as a user runs it: celldda trace itself (must pass),
+# the README's example (a naive DDA: must be caught, shrunk, written to JUnit and case files),
+# and one deliberately broken candidate per way of misbehaving (each must be reported in its
+# column, the gate must end on its own and exit 1). Each runs a few hundred rays.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(check ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_gate_run.py)
+set(broken ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/misbehaving_candidate.py)
+set(tool_fields "$<TARGET_FILE:celldda_tool> trace --convention {convention} --precision {precision} --level {level} --max-cells {max_cells}")
+set(out ${CMAKE_CURRENT_BINARY_DIR})
+# 200 rays, 2 threads, one batch a grid; the candidates' cap is small so that the Python
+# ones stay quick on the long rays.
+set(gate $<TARGET_FILE:celldda-gate> --rays 200 --threads 2 --batch 100 --max-cells 2000 --quiet --modes exact)
+
+add_test(NAME gate.candidate.celldda_trace_passes
+  COMMAND ${check} ${out}/tool tool exit=0 identical=rays output~PASS:\ tool
+    -- ${gate} --candidate "tool=${tool_fields}" --require exact,tool)
+
+add_test(NAME gate.candidate.naive_example_caught
+  COMMAND ${check} ${out}/naive naive exit=1 rays>0 identical<rays output~shrunk: junit=${out}/naive/junit.xml
+    -- ${gate} --candidate "naive=${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/naive_dda.py --convention {convention} --precision {precision} --level {level} --max-cells {max_cells}"
+       --require naive --shrink 1 --shrink-evaluations 12 --junit ${out}/naive/junit.xml --save-failures ${out}/naive/cases)
+add_test(NAME gate.candidate.saved_failures_replay
+  COMMAND ${check} ${out}/naive-replay exact exit=0 cases=${out}/naive/cases
+    -- $<TARGET_FILE:celldda-gate> --rays 0 --cases ${out}/naive/cases --modes exact --quiet)
+set_tests_properties(gate.candidate.naive_example_caught PROPERTIES FIXTURES_SETUP naive_cases)
+set_tests_properties(gate.candidate.saved_failures_replay PROPERTIES FIXTURES_REQUIRED naive_cases)
+
+# One broken candidate per way of misbehaving (misbehaving_candidate.py picks the same rays in
+# every process). Every ray it does not misbehave on must still be identical: the stream was
+# resynchronised, or the candidate restarted after the last answered ray.
+function(broken_candidate behaviour)
+  add_test(NAME gate.candidate.broken.${behaviour}
+    COMMAND ${check} ${out}/${behaviour} broken exit=1 ${ARGN}
+      -- ${gate} --candidate-timeout 3 --require broken
+         --candidate "broken=${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/misbehaving_candidate.py ${behaviour} ${tool_fields}")
+  # The gate ends on its own: a test that outlives this has hung.
+  set_tests_properties(gate.candidate.broken.${behaviour} PROPERTIES TIMEOUT 150)
+endfunction()
+broken_candidate(crash crashes>0 unanswered>0 identical+unanswered=rays "output~signal 11 (SIGSEGV)")
+broken_candidate(hang hangs>0 unanswered>0 identical+unanswered=rays "output~no answer within 3 s")
+broken_candidate(garbage unparsable>0 identical+unparsable=rays crashes=0)
+broken_candidate(renumber unparsable>0 extra>0 crashes=0)
+broken_candidate(duplicate extra>0 identical=rays)
+broken_candidate(too-few unanswered>0 identical+unanswered=rays crashes=0)
