@@ -28,17 +28,19 @@ set_tests_properties(gate.candidate.saved_failures_replay PROPERTIES FIXTURES_RE
 # One broken candidate per way of misbehaving (misbehaving_candidate.py picks the same rays in
 # every process). Every ray it does not misbehave on must still be identical: the stream was
 # resynchronised, or the candidate restarted after the last answered ray.
-function(broken_candidate behaviour)
+# The timeout: 60 s for a batch that a loaded 2-core machine answers in a few seconds; the
+# hanging candidate gets 5 s, so that its test stays well inside its own TIMEOUT.
+function(broken_candidate behaviour timeout)
   add_test(NAME gate.candidate.broken.${behaviour}
     COMMAND ${check} ${out}/${behaviour} broken exit=1 ${ARGN}
-      -- ${gate} --candidate-timeout 3 --require broken
+      -- ${gate} --candidate-timeout ${timeout} --require broken
          --candidate "broken=${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/misbehaving_candidate.py ${behaviour} ${tool_fields}")
   # The gate ends on its own: a test that outlives this has hung.
-  set_tests_properties(gate.candidate.broken.${behaviour} PROPERTIES TIMEOUT 150)
+  set_tests_properties(gate.candidate.broken.${behaviour} PROPERTIES TIMEOUT 240)
 endfunction()
-broken_candidate(crash crashes>0 unanswered>0 identical+unanswered=rays "output~signal 11 (SIGSEGV)")
-broken_candidate(hang hangs>0 unanswered>0 identical+unanswered=rays "output~no answer within 3 s")
-broken_candidate(garbage unparsable>0 identical+unparsable=rays crashes=0)
-broken_candidate(renumber unparsable>0 extra>0 crashes=0)
-broken_candidate(duplicate extra>0 identical=rays)
-broken_candidate(too-few unanswered>0 identical+unanswered=rays crashes=0)
+broken_candidate(crash 60 crashes>0 unanswered>0 identical+unanswered=rays "output~signal 11 (SIGSEGV)")
+broken_candidate(hang 5 hangs>0 unanswered>0 identical+unanswered=rays "output~no answer within 5 s")
+broken_candidate(garbage 60 unparsable>0 identical+unparsable=rays crashes=0)
+broken_candidate(renumber 60 unparsable>0 extra>0 crashes=0)
+broken_candidate(duplicate 60 extra>0 identical=rays)
+broken_candidate(too-few 60 unanswered>0 identical+unanswered=rays crashes=0)
