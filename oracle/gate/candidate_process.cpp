@@ -61,6 +61,10 @@ std::string ProcessEnd::describe(double timeout_seconds) const {
     return text;
   }
   if (signal != 0) return "signal " + std::to_string(signal) + " (SIG" + sigabbrev_np(signal) + ")";
+  // A shell (a wrapper script, a pyenv shim) reports its child's death by signal s as 128 + s.
+  if (exit_status > 128 && exit_status < 128 + NSIG)
+    return "exit status " + std::to_string(exit_status) + " (signal " + std::to_string(exit_status - 128) + " (SIG" +
+           sigabbrev_np(exit_status - 128) + ") in a shell)";
   return "exit status " + std::to_string(exit_status);
 }
 
