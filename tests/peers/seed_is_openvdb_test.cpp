@@ -94,7 +94,10 @@ TEST(SeedIsOpenVdb, GateCorpusSlice) {
     ++compared;
     ++per_category[static_cast<int>(corpus.category)];
   }
-  // The slice must reach every corpus category, and skip only a few rays.
+  // The slice must reach every corpus category, and skip only a few rays. Not a tolerance on
+  // any answer: a bound on how much the comparison may leave out. 13 of the 20,000 are skipped
+  // today (only starts or ends beyond int32); 1 in 20 leaves room for corpus changes while a
+  // skip test grown to hide real differences would cross it.
   for (int c = 0; c < gate::category_count; ++c) {
     if (static_cast<gate::Category>(c) == gate::Category::case_file) continue;
     EXPECT_GT(per_category[c], 100) << gate::category_name(static_cast<gate::Category>(c));
