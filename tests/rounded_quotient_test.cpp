@@ -81,6 +81,35 @@ TEST(RoundedQuotient, DoubleCorrectionFallsBackNearMidpoints) {
   EXPECT_EQ(counts.rounding_fallbacks, 3u);
 }
 
+TEST(RoundedQuotient, DoubleCorrectionDistrustsPowersOfTwo) {
+  // n / d a hair (about 2^-107) below 1 - 2^-54, the midpoint under 1, where the gap halves;
+  // fl(1 / d) < 1 / d pulls the computed q0 + c onto that midpoint, which ties to 1. Only the
+  // exact search gives 1 - 2^-53. Numerators b - o with b = d a half-integer or an integer just
+  // below 2^21 and o = nextUp(b 2^-54) (oracle/cases/rounding_below_powers_of_two.txt, checked
+  // in rationals).
+  PathCounts counts;
+  const auto rounded_counted = [&](double b) {
+    const double o = std::nextafter(b * 0x1p-54, 1.0);
+    return round_quotient<double>(two_sum(b, -o), b, 1 / b, counts);
+  };
+  EXPECT_EQ(rounded_counted(0x1.feb3b8p+20), 0x1.fffffffffffffp-1);
+  EXPECT_EQ(rounded_counted(0x1.f55ff8p+20), 0x1.fffffffffffffp-1);
+  EXPECT_EQ(rounded_counted(0x1.fa812p+20), 0x1.fffffffffffffp-1);
+  EXPECT_EQ(counts.rounding_fallbacks, 3u);
+}
+
+TEST(RoundedQuotient, FloatUsesTheLowPartForAnyDivisor) {
+  // d is any double: here hi / d and n / d lie on either side of a float midpoint M, and
+  // RN53(hi / d) is not M, so a float path that ignored lo would round the wrong way. (With d
+  // a float, as in a float ray, M d has at most 49 bits and lies on hi's lattice, so hi / d
+  // != M is at least ulp(hi) / |d| > |lo / d| from M and lo could not move n / d across.)
+  // Found by a seeded search (seed 27) over M in [1, 2), d in [2 / M, 2), hi = RN(M d) and
+  // lo = ulp(hi) / 2 on the side that crosses M; checked in rationals.
+  EXPECT_EQ(rounded<float>(0x1.26632975cef9ep+1, 0x1p-52, 0x1.7e45bc51e29a1p+0), 0x1.8a4a56p+0f);
+  EXPECT_EQ(rounded<float>(0x1.2f980618da433p+1, 0x1p-52, 0x1.50241d7467f38p+0), 0x1.ce6cdp+0f);
+  EXPECT_EQ(rounded<float>(-0x1.50c7d955bdc5fp+1, -0x1p-52, 0x1.5f6e0f03ee78dp+0), -0x1.eaa84ep+0f);
+}
+
 template <class T>
 void compare_paths_on_random_quotients(unsigned seed, double fast_share_at_least) {
   std::printf("seed %u\n", seed);
