@@ -34,9 +34,12 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 # whose tests it runs. A test belongs to the last stage whose binaries its command names, or to
 # the final stage, which builds everything and runs the rest: every default test runs in
 # exactly one stage, and only after its binaries were rebuilt for the mutant.
+# Peer tests (seed mode against OpenVDB's own DDA) build in seconds and are what catches a seed
+# mutant, so they run with the unit tests; a target this configuration lacks is left out.
 STAGES = [
-    ("unit", ["celldda_tests", "celldda_tool", "celldda_allocation_test"],
-     ["tests/celldda_tests", "tools/celldda", "tests/celldda_allocation_test"]),
+    ("unit", ["celldda_tests", "celldda_tool", "celldda_allocation_test", "celldda_peer_tests"],
+     ["tests/celldda_tests", "tools/celldda", "tests/celldda_allocation_test",
+      "tests/peers/celldda_peer_tests"]),
     ("gate", ["celldda-gate", "celldda-oracle"],
      ["oracle/gate/celldda-gate", "oracle/celldda-oracle"]),
     ("props", ["celldda_props", "fuzz_trace_robust", "fuzz_trace_vs_oracle", "fuzz_trace_text"],
@@ -119,6 +122,7 @@ class Campaign:
         self.timeout = 0
         self.durations = {}                                   # test name -> seconds
         self.lock_wait = 0.0                                  # seconds spent waiting to build
+        self.targets = set()                                  # the build folder's targets
 
     # --- the scratch copy --------------------------------------------------------------------
 
@@ -152,10 +156,14 @@ class Campaign:
             command.append("-DCMAKE_CXX_COMPILER_LAUNCHER=ccache")
         run(command, self.source)
 
+    def list_targets(self):
+        listing = run(["ninja", "-C", self.build, "-t", "targets", "all"], self.source).stdout
+        self.targets = {line.split(":")[0] for line in listing.splitlines()}
+
     def compile(self, targets):
         command = ["cmake", "--build", self.build, "-j", str(self.args.jobs)]
         if targets:
-            command += ["--target"] + targets
+            command += ["--target"] + [t for t in targets if t in self.targets]
         if not self.lock:
             return run(command, self.source, check=False)
         # Builds shared with other jobs wait for the lock; the wait is reported apart, since it
@@ -229,6 +237,7 @@ class Campaign:
         built = self.compile([])
         if built.returncode != 0:
             raise CampaignError("the unmutated copy does not build:\n" + built.stdout[-4000:])
+        self.list_targets()
         self.list_tests()
         started = time.monotonic()
         for stage, _ in self.stages():
@@ -346,8 +355,9 @@ def main():
         campaign.baseline()
         for i, mutant in enumerate(mutants, 1):
             campaign.run_mutant(mutant)
-            log("[%d/%d] %s: %s %s" % (i, len(mutants), mutant.name, mutant.outcome,
-                                       ", ".join(mutant.killers) or mutant.detail))
+            log("[%d/%d] %s: %s in %.0f s %s" % (i, len(mutants), mutant.name, mutant.outcome,
+                                               mutant.seconds,
+                                               ", ".join(mutant.killers) or mutant.detail))
         return campaign.report(mutants, time.monotonic() - started)
     except CampaignError as error:
         print("scripts/mutants: %s" % error, file=sys.stderr)

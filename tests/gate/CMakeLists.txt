@@ -29,18 +29,21 @@ set_tests_properties(gate.candidate.saved_failures_replay PROPERTIES FIXTURES_RE
 # every process). Every ray it does not misbehave on must still be identical: the stream was
 # resynchronised, or the candidate restarted after the last answered ray.
 # The timeout: 60 s for a batch that a loaded 2-core machine answers in a few seconds; the
-# hanging candidate gets 5 s, so that its test stays well inside its own TIMEOUT.
-function(broken_candidate behaviour timeout)
+# hanging candidate gets 5 s and 3 restarts (a hang costs the timeout and two restarts, the
+# ray alone and then the rest), enough to show a restart after a hang and the giving up while
+# its test stays well inside its own TIMEOUT. The others keep the default 20 restarts.
+function(broken_candidate behaviour timeout restarts)
   add_test(NAME gate.candidate.broken.${behaviour}
     COMMAND ${check} ${out}/${behaviour} broken exit=1 ${ARGN}
-      -- ${gate} --candidate-timeout ${timeout} --require broken
+      -- ${gate} --candidate-timeout ${timeout} --candidate-restarts ${restarts} --require broken
          --candidate "broken=${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/misbehaving_candidate.py ${behaviour} ${tool_fields}")
   # The gate ends on its own: a test that outlives this has hung.
   set_tests_properties(gate.candidate.broken.${behaviour} PROPERTIES TIMEOUT 240)
 endfunction()
-broken_candidate(crash 60 crashes>0 unanswered>0 identical+unanswered=rays "output~signal 11 (SIGSEGV)")
-broken_candidate(hang 5 hangs>0 unanswered>0 identical+unanswered=rays "output~no answer within 5 s")
-broken_candidate(garbage 60 unparsable>0 identical+unparsable=rays crashes=0)
-broken_candidate(renumber 60 unparsable>0 extra>0 crashes=0)
-broken_candidate(duplicate 60 extra>0 identical=rays)
-broken_candidate(too-few 60 unanswered>0 identical+unanswered=rays crashes=0)
+broken_candidate(crash 60 20 crashes>0 unanswered>0 identical+unanswered=rays "output~signal 11 (SIGSEGV)")
+broken_candidate(hang 5 3 hangs>0 unanswered>0 identical+unanswered=rays "output~no answer within 5 s"
+  "output~candidate given up after its restarts")
+broken_candidate(garbage 60 20 unparsable>0 identical+unparsable=rays crashes=0)
+broken_candidate(renumber 60 20 unparsable>0 extra>0 crashes=0)
+broken_candidate(duplicate 60 20 extra>0 identical=rays)
+broken_candidate(too-few 60 20 unanswered>0 identical+unanswered=rays crashes=0)
