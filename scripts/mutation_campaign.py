@@ -30,21 +30,33 @@ from dataclasses import dataclass, field
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
-# Stages in order: the targets a stage builds and the binaries (relative to the build folder)
-# whose tests it runs. A test belongs to the last stage whose binaries its command names, or to
-# the final stage, which builds everything and runs the rest: every default test runs in
+# Stages in order: the targets a stage builds, the binaries (relative to the build folder)
+# whose tests it runs, and a pattern of test names it takes whatever they run. A test belongs
+# to the stage its name matches, else to the last stage whose binaries its command names, else
+# to the final stage, which builds everything and runs the rest: every default test runs in
 # exactly one stage, and only after its binaries were rebuilt for the mutant.
 # Peer tests (seed mode against OpenVDB's own DDA) build in seconds and are what catches a seed
-# mutant, so they run with the unit tests; a target this configuration lacks is left out.
+# mutant, so they run with the unit tests; a target this configuration lacks is left out. The
+# outside-candidate tests run the gate too but take minutes (Python candidates, timeouts):
+# they come after the properties.
+@dataclass
+class Stage:
+    name: str
+    targets: list
+    binaries: list
+    names: str = ""
+
+
 STAGES = [
-    ("unit", ["celldda_tests", "celldda_tool", "celldda_allocation_test", "celldda_peer_tests"],
-     ["tests/celldda_tests", "tools/celldda", "tests/celldda_allocation_test",
-      "tests/peers/celldda_peer_tests"]),
-    ("gate", ["celldda-gate", "celldda-oracle"],
-     ["oracle/gate/celldda-gate", "oracle/celldda-oracle"]),
-    ("props", ["celldda_props", "fuzz_trace_robust", "fuzz_trace_vs_oracle", "fuzz_trace_text"],
-     ["props/celldda_props", "fuzz-replay/fuzz_trace_robust", "fuzz-replay/fuzz_trace_vs_oracle",
-      "fuzz-replay/fuzz_trace_text"]),
+    Stage("unit", ["celldda_tests", "celldda_tool", "celldda_allocation_test", "celldda_peer_tests"],
+          ["tests/celldda_tests", "tools/celldda", "tests/celldda_allocation_test",
+           "tests/peers/celldda_peer_tests"]),
+    Stage("gate", ["celldda-gate", "celldda-oracle"],
+          ["oracle/gate/celldda-gate", "oracle/celldda-oracle"]),
+    Stage("props", ["celldda_props", "fuzz_trace_robust", "fuzz_trace_vs_oracle", "fuzz_trace_text"],
+          ["props/celldda_props", "fuzz-replay/fuzz_trace_robust",
+           "fuzz-replay/fuzz_trace_vs_oracle", "fuzz-replay/fuzz_trace_text"]),
+    Stage("candidates", ["celldda-gate", "celldda_tool"], [], r"^gate\.candidate\."),
 ]
 FINAL_STAGE = "rest"
 
@@ -182,18 +194,21 @@ class Campaign:
         listing = json.loads(run(["ctest", "--test-dir", self.build, "--show-only=json-v1"],
                                  self.source).stdout)
         selected = re.compile(self.args.tests) if self.args.tests else None
-        names = [stage[0] for stage in STAGES] + [FINAL_STAGE]
+        names = [stage.name for stage in STAGES] + [FINAL_STAGE]
         self.stage_tests = {name: [] for name in names}
         for number, test in enumerate(listing["tests"], 1):
             if selected and not selected.search(test["name"]):
                 continue
             tokens = test.get("command") or []
             stage = FINAL_STAGE
-            for name, _, binaries in STAGES:
-                paths = [os.path.join(self.build, b) for b in binaries]
+            for candidate in STAGES:
+                paths = [os.path.join(self.build, b) for b in candidate.binaries]
                 # A binary runs as the command or as a -DTOOL=<path> of a cmake -P check.
                 if any(t == p or t.endswith("=" + p) for t in tokens for p in paths):
-                    stage = name
+                    stage = candidate.name
+            for candidate in STAGES:
+                if candidate.names and re.search(candidate.names, test["name"]):
+                    stage = candidate.name
             self.stage_tests[stage].append((number, test["name"]))
         if not any(self.stage_tests.values()):
             raise CampaignError("no default test matches --tests %s" % self.args.tests)
@@ -225,7 +240,7 @@ class Campaign:
         return failed
 
     def stages(self):
-        return [(name, targets) for name, targets, _ in STAGES] + [(FINAL_STAGE, [])]
+        return [(stage.name, stage.targets) for stage in STAGES] + [(FINAL_STAGE, [])]
 
     # --- the campaign ------------------------------------------------------------------------
 
