@@ -11,12 +11,14 @@ add_executable(celldda_tests
   fast_mode_subnormal_direction_test.cpp
   fast_worst_cases_test.cpp
   hand_worked_test.cpp
+  instant_test.cpp
   invariance_test.cpp
   product_exactness_test.cpp
   rejection_test.cpp
   rounded_quotient_test.cpp
   rounding_fallback_test.cpp
-  time_scaling_extremes_test.cpp)
+  time_scaling_extremes_test.cpp
+  tree_traversal_test.cpp)
 target_link_libraries(celldda_tests PRIVATE celldda::celldda celldda_project_options GTest::gtest_main)
 target_include_directories(celldda_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(celldda_tests PRIVATE

@@ -1,0 +1,243 @@
+// Exact hierarchical traversal of a sparse tree (tree_view.hpp): the ray is clipped exactly to
+// the tree's bounds, the top level is walked with exact mode at its block size, and a finer
+// exact iterator is restarted only inside the entries of child nodes (run_length_dda.hpp's
+// restart design): the same ray, t0 and t1 the entry's rounded times, the span the exact
+// voxels at the entry's ends (instant.hpp). Active tiles at any level are blocks of active
+// voxels; inactive tiles and absent children are passed over whole, their voxels never visited.
+//
+// Invariant: for a ray the flat traversal accepts, every active voxel is reported with exactly
+// the t_enter and t_exit, bit for bit, that the flat exact level-0 traversal of the same ray
+// (ExactDDA, the contract's list) gives that voxel, in the same order, zero-length entries
+// included; a tile reported whole has its first voxel's t_enter and its last voxel's t_exit,
+// and a visited node the times of the flat exact traversal at its level. It holds because
+// every time reported is a crossing instant (or t0, t1) correctly rounded, and every list
+// restarted inside an entry is that entry's part of the finer list: a finer iterator's first
+// and last voxels are the exact voxels at the entry's exact end instants.
+//
+// Semi-infinite rays: t1 = +inf is taken as the largest finite T, t0 = -inf as the lowest (so
+// every reported time is finite); a ray that misses the tree's bounds, an empty tree included,
+// ends at once (OpenVDB #1710). No heap allocation: the stack of iterators has the tree's
+// fixed depth.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <optional>
+
+#include "celldda/exact/path_counts.hpp"
+#include "celldda/exact_dda.hpp"
+#include "celldda/ray.hpp"
+#include "celldda/ray_error.hpp"
+#include "celldda/tree/instant.hpp"
+#include "celldda/tree/tree_view.hpp"
+#include "celldda/validate.hpp"
+
+namespace celldda::tree {
+
+/// Checks a ray for a tree traversal: finite origin and direction, a nonzero direction, t0 and
+/// t1 not NaN (either may be infinite) and t0 <= t1. The same reasons as validate().
+template <class T>
+RayError validate_tree_ray(const Ray<T>& ray) {
+  static_assert(std::is_same_v<T, float> || std::is_same_v<T, double>, "T is float or double");
+  bool finite = !std::isnan(ray.t0) && !std::isnan(ray.t1);
+  bool moving = false;
+  for (int a = 0; a < 3; ++a) {
+    finite = finite && std::isfinite(ray.origin[a]) && std::isfinite(ray.direction[a]);
+    moving = moving || ray.direction[a] != 0;
+  }
+  if (!finite) return RayError::non_finite;
+  if (!moving) return RayError::zero_direction;
+  if (ray.t0 > ray.t1) return RayError::reversed_range;
+  return RayError::none;
+}
+
+/// One hierarchical traversal of one ray through one tree view. Construct, then run() with a
+/// visitor that has
+///   bool node(const NodeVisit<T>&)      every block examined at a tree level (false: stop)
+///   bool active(const ActiveEntry<T>&)  every active voxel, or tile with Tiles::whole
+///   bool gap()                          an inactive block or voxel was passed over
+/// called in increasing time.
+template <class T, class View>
+class TreeDDA {
+ public:
+  TreeDDA(const View& view, const Ray<T>& ray, Convention convention, Tiles tiles)
+      : view_(view), ray_(ray), line_(Line::of(ray, convention)), convention_(convention),
+        tiles_(tiles) {
+    static_assert(View::depth >= 1 && View::depth <= 31, "a tree has 1 to 31 levels of blocks");
+    error_ = validate_tree_ray(ray);
+    constexpr T largest = std::numeric_limits<T>::max();
+    if (ray_.t0 < -largest) ray_.t0 = -largest;
+    if (ray_.t1 > largest) ray_.t1 = largest;
+  }
+
+  /// Why the ray cannot be traced, or none.
+  RayError error() const { return error_; }
+
+  /// Walks the ray through the tree; false when the visitor stopped it, true when it ran to
+  /// the end (a rejected ray visits nothing).
+  template <class Visitor>
+  bool run(Visitor& visitor) {
+    if (error_ != RayError::none) return true;
+    Instant start{-1, static_cast<double>(ray_.t0)}, end{-1, static_cast<double>(ray_.t1)};
+    std::array<std::int64_t, 3> first{}, last{};
+    if (!clip(start, end, first, last)) return true;
+    int top = 0;
+    open(frames_[0], 0, view_.root(), false, start, end,
+         round_instant<T>(line_, start, counts_), round_instant<T>(line_, end, counts_), first,
+         last);
+    while (top >= 0) {
+      Frame& frame = frames_[top];
+      Entry<T> entry;
+      Instant entry_start, entry_end;
+      if (!pull(frame, entry, entry_start, entry_end)) {
+        --top;
+        continue;
+      }
+      if (frame.k == View::depth) {  // voxels
+        typename View::Handle unused{};
+        const bool on = frame.all_active ||
+                        view_.probe(View::depth, frame.node, entry.ijk, unused) == NodeState::active;
+        if (!on) {
+          if (!visitor.gap()) return false;
+        } else if (!visitor.active(ActiveEntry<T>{entry.ijk, entry.t_enter, entry.t_exit, 0})) {
+          return false;
+        }
+        continue;
+      }
+      const unsigned level = view_.block_log2(frame.k);
+      typename View::Handle child{};
+      const NodeState state = view_.probe(frame.k, frame.node, entry.ijk, child);
+      if (!visitor.node(NodeVisit<T>{entry.ijk, entry.t_enter, entry.t_exit, level, state}))
+        return false;
+      if (state == NodeState::inactive) {
+        if (!visitor.gap()) return false;
+      } else if (state == NodeState::active && tiles_ == Tiles::whole) {
+        if (!visitor.active(ActiveEntry<T>{entry.ijk, entry.t_enter, entry.t_exit, level}))
+          return false;
+      } else {
+        const bool tile = state == NodeState::active;
+        const int k = tile ? View::depth : frame.k + 1;
+        descend(frames_[++top], k, tile ? frame.node : child, tile, entry, level, entry_start,
+                entry_end);
+      }
+    }
+    return true;
+  }
+
+  /// Exact decisions of the clip and the descents, and their fallbacks.
+  const exact::PathCounts& path_counts() const { return counts_; }
+
+ private:
+  using Handle = typename View::Handle;
+
+  // One level's iterator over one entry (or the clipped ray), with a look-ahead entry: the
+  // next entry's block tells which face the current one is left by, hence its exact end.
+  struct Frame {
+    std::optional<ExactDDA<T>> dda;
+    int k = 0;             // the view's level of the entries: depth for voxels
+    Handle node{};         // the node that holds the entries
+    bool all_active = false;  // voxels of an active tile
+    Entry<T> upcoming{};
+    bool has_upcoming = false;
+    Instant boundary{};    // where the upcoming entry starts, exactly
+    Instant end{};         // where the frame's range ends, exactly
+  };
+
+  unsigned level_of(int k) const { return k == View::depth ? 0 : view_.block_log2(k); }
+
+  void open(Frame& frame, int k, Handle node, bool all_active, const Instant& start,
+            const Instant& end, T t_enter, T t_exit, const std::array<std::int64_t, 3>& first,
+            const std::array<std::int64_t, 3>& last) {
+    VoxelSpan span;
+    span.first = first;
+    span.last = last;
+    const Ray<T> restarted{ray_.origin, ray_.direction, t_enter, t_exit};
+    frame.dda.emplace(restarted, Grid{convention_, level_of(k)}, span, ExactCrossings<T>(restarted));
+    frame.k = k;
+    frame.node = node;
+    frame.all_active = all_active;
+    frame.boundary = start;
+    frame.end = end;
+    frame.has_upcoming = frame.dda->next(frame.upcoming);
+  }
+
+  // The entry's exact voxels at its ends: at the start instant unless that voxel lies outside
+  // the entry's block (the run is open there), then just after it; the end likewise.
+  void descend(Frame& frame, int k, Handle node, bool all_active, const Entry<T>& entry,
+               unsigned level, const Instant& start, const Instant& end) {
+    std::array<std::int64_t, 3> first = voxel_at(line_, start, Side::at, counts_);
+    if (!inside(first, entry.ijk, level)) first = voxel_at(line_, start, Side::after, counts_);
+    std::array<std::int64_t, 3> last = voxel_at(line_, end, Side::at, counts_);
+    if (!inside(last, entry.ijk, level)) last = voxel_at(line_, end, Side::before, counts_);
+    open(frame, k, node, all_active, start, end, entry.t_enter, entry.t_exit, first, last);
+  }
+
+  static bool inside(const std::array<std::int64_t, 3>& voxel, const Index3& origin,
+                     unsigned level) {
+    for (int a = 0; a < 3; ++a)
+      if (block_of(voxel[a], level) != block_of(origin[a], level)) return false;
+    return true;
+  }
+
+  bool pull(Frame& frame, Entry<T>& entry, Instant& start, Instant& end) {
+    if (!frame.has_upcoming) return false;
+    entry = frame.upcoming;
+    start = frame.boundary;
+    frame.has_upcoming = frame.dda->next(frame.upcoming);
+    end = frame.has_upcoming ? transition(line_, entry.ijk, frame.upcoming.ijk) : frame.end;
+    frame.boundary = end;
+    return true;
+  }
+
+  // Narrows [start, end] to the instants at which the exact point is in the view's bounds,
+  // and sets the voxels there; false when there are none.
+  bool clip(Instant& start, Instant& end, std::array<std::int64_t, 3>& first,
+            std::array<std::int64_t, 3>& last) {
+    Index3 lo{}, hi{};
+    if (!view_.bounds(lo, hi)) return false;
+    bool start_closed = true, end_closed = true;
+    for (int a = 0; a < 3; ++a) {
+      const double o = line_.origin[a], d = line_.direction[a];
+      // Voxels lo .. hi span [lo - h, hi + 1 - h): the lower face belongs to the box, the
+      // upper one does not. Both are exact doubles.
+      const double lower = static_cast<double>(lo[a]) - line_.h;
+      const double upper = static_cast<double>(hi[a]) + 1 - line_.h;
+      if (d == 0) {
+        if (!(lower <= o && o < upper)) return false;
+        continue;
+      }
+      const Instant enter{a, d > 0 ? lower : upper}, leave{a, d > 0 ? upper : lower};
+      const int later = compare(line_, enter, start, counts_);
+      if (later > 0) {
+        start = enter;
+        start_closed = d > 0;
+      } else if (later == 0) {
+        start_closed = start_closed && d > 0;
+      }
+      const int earlier = compare(line_, leave, end, counts_);
+      if (earlier < 0) {
+        end = leave;
+        end_closed = d < 0;
+      } else if (earlier == 0) {
+        end_closed = end_closed && d < 0;
+      }
+    }
+    const int order = compare(line_, start, end, counts_);
+    if (order > 0 || (order == 0 && !(start_closed && end_closed))) return false;
+    first = voxel_at(line_, start, start_closed ? Side::at : Side::after, counts_);
+    last = voxel_at(line_, end, end_closed ? Side::at : Side::before, counts_);
+    return true;
+  }
+
+  const View& view_;
+  Ray<T> ray_;
+  Line line_;
+  Convention convention_;
+  Tiles tiles_;
+  RayError error_ = RayError::none;
+  exact::PathCounts counts_;
+  std::array<Frame, View::depth + 1> frames_{};
+};
+
+}  // namespace celldda::tree

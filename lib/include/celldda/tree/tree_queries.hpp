@@ -1,0 +1,109 @@
+// The queries a renderer asks of a tree, each a thin visitor over TreeDDA (tree_dda.hpp), so
+// each has its times bit for bit from the flat exact level-0 traversal of the same ray (that
+// header's invariant). Each sink returns false to stop early; no query allocates.
+#pragma once
+
+#include <optional>
+
+#include "celldda/ray.hpp"
+#include "celldda/ray_error.hpp"
+#include "celldda/tree/tree_dda.hpp"
+#include "celldda/tree/tree_view.hpp"
+
+namespace celldda::tree {
+
+/// How a query ended.
+struct QueryResult {
+  RayError error = RayError::none;  ///< why nothing was traced, or none
+  bool stopped = false;             ///< the sink asked to stop before the end
+};
+
+namespace detail {
+
+// A visitor that forwards one kind of event and ignores the others.
+template <class T, class OnActive, class OnNode, class OnGap>
+struct Forward {
+  OnActive on_active;
+  OnNode on_node;
+  OnGap on_gap;
+  bool active(const ActiveEntry<T>& e) { return on_active(e); }
+  bool node(const NodeVisit<T>& v) { return on_node(v); }
+  bool gap() { return on_gap(); }
+};
+
+template <class T, class View, class OnActive, class OnNode, class OnGap>
+QueryResult run_query(const View& view, const Ray<T>& ray, Convention convention, Tiles tiles,
+                      OnActive on_active, OnNode on_node, OnGap on_gap) {
+  TreeDDA<T, View> dda(view, ray, convention, tiles);
+  Forward<T, OnActive, OnNode, OnGap> visitor{on_active, on_node, on_gap};
+  QueryResult result;
+  result.error = dda.error();
+  result.stopped = !dda.run(visitor);
+  return result;
+}
+
+}  // namespace detail
+
+/// Calls sink(const ActiveEntry<T>&) for every active voxel the ray passes, in order, with its
+/// exact enter and exit times; with Tiles::whole an active tile is one entry with its level.
+template <class T, class View, class Sink>
+QueryResult for_each_active(const View& view, const Ray<T>& ray, Convention convention,
+                            Tiles tiles, Sink&& sink) {
+  return detail::run_query(
+      view, ray, convention, tiles, [&](const ActiveEntry<T>& e) { return sink(e); },
+      [](const NodeVisit<T>&) { return true; }, [] { return true; });
+}
+
+/// The first active voxel the ray passes and its entry time, or nothing (also for a rejected
+/// ray: `error` says so).
+template <class T, class View>
+std::optional<ActiveEntry<T>> first_active(const View& view, const Ray<T>& ray,
+                                           Convention convention, RayError* error = nullptr) {
+  std::optional<ActiveEntry<T>> first;
+  const QueryResult result =
+      for_each_active(view, ray, convention, Tiles::expanded, [&](const ActiveEntry<T>& e) {
+        first = e;
+        return false;
+      });
+  if (error != nullptr) *error = result.error;
+  return first;
+}
+
+/// Calls sink(const Span<T>&) for every maximal time interval the ray spends in active space,
+/// in order (tree_view.hpp's Span). A span is reported once the first inactive entry after it
+/// (or the end) is reached.
+template <class T, class View, class Sink>
+QueryResult for_each_span(const View& view, const Ray<T>& ray, Convention convention,
+                          Sink&& sink) {
+  std::optional<Span<T>> open;
+  const auto close = [&] {
+    const bool go_on = !open || sink(static_cast<const Span<T>&>(*open));
+    open.reset();
+    return go_on;
+  };
+  QueryResult result = detail::run_query(
+      view, ray, convention, Tiles::whole,
+      [&](const ActiveEntry<T>& e) {
+        if (open) {
+          open->t_exit = e.t_exit;
+        } else {
+          open = Span<T>{e.t_enter, e.t_exit};
+        }
+        return true;
+      },
+      [](const NodeVisit<T>&) { return true; }, close);
+  if (!result.stopped) result.stopped = !close();
+  return result;
+}
+
+/// Calls sink(const NodeVisit<T>&) for every block the traversal examines at every tree level,
+/// in order: children it descends into, active tiles, and inactive or absent blocks it passes.
+template <class T, class View, class Sink>
+QueryResult for_each_node(const View& view, const Ray<T>& ray, Convention convention,
+                          Sink&& sink) {
+  return detail::run_query(
+      view, ray, convention, Tiles::whole, [](const ActiveEntry<T>&) { return true; },
+      [&](const NodeVisit<T>& v) { return sink(v); }, [] { return true; });
+}
+
+}  // namespace celldda::tree

@@ -1,0 +1,78 @@
+// Exact instants (celldda/tree/instant.hpp) on hand-worked rays: the index at a crossing
+// instant with the contract's floor on tied axes, the limits just after and before it, exact
+// order of instants whose rounded times are equal, and rounding that matches exact mode's.
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "celldda/exact_dda.hpp"
+#include "celldda/tree/instant.hpp"
+
+namespace celldda::tree {
+namespace {
+
+// Node convention, o = (0.5, 0.5, 0.5), d = (1, -1, 0): at t* = 1/2 axis 0 reaches x = 1 and
+// axis 1 reaches y = 0 together (contract section 3's zero-length example).
+const Ray<double> tie_ray{{0.5, 0.5, 0.5}, {1, -1, 0}, 0, 1};
+
+TEST(Instant, TiedAxesFollowTheFloorAtTheInstantAndMoveAfterIt) {
+  const Line line = Line::of(tie_ray, Convention::node);
+  exact::PathCounts counts;
+  const Instant x_reaches_1{0, 1.0};
+  // At the instant: x = 1 is in node 1, y = 0 in node 0 (floor), z stays in node 0.
+  EXPECT_EQ(voxel_at(line, x_reaches_1, Side::at, counts), (std::array<std::int64_t, 3>{1, 0, 0}));
+  // Just after: y < 0 is in node -1. Just before: x < 1 is in node 0, y > 0 in node 0.
+  EXPECT_EQ(voxel_at(line, x_reaches_1, Side::after, counts), (std::array<std::int64_t, 3>{1, -1, 0}));
+  EXPECT_EQ(voxel_at(line, x_reaches_1, Side::before, counts), (std::array<std::int64_t, 3>{0, 0, 0}));
+  // Reached through axis 1 instead, the same instant gives the same voxels.
+  const Instant y_reaches_0{1, 0.0};
+  EXPECT_EQ(compare(line, x_reaches_1, y_reaches_0, counts), 0);
+  EXPECT_EQ(voxel_at(line, y_reaches_0, Side::at, counts), (std::array<std::int64_t, 3>{1, 0, 0}));
+  EXPECT_EQ(voxel_at(line, y_reaches_0, Side::after, counts), (std::array<std::int64_t, 3>{1, -1, 0}));
+}
+
+TEST(Instant, CellConventionShiftsFacesByAHalf) {
+  const Line line = Line::of(tie_ray, Convention::cell);
+  exact::PathCounts counts;
+  // Cell faces are at k - 1/2: x = 1.5 at t* = 1, where y = -0.5 is the face of cells -1 | 0.
+  const Instant x_reaches{0, 1.5};
+  EXPECT_EQ(voxel_at(line, x_reaches, Side::at, counts), (std::array<std::int64_t, 3>{2, 0, 1}));
+  EXPECT_EQ(voxel_at(line, x_reaches, Side::after, counts), (std::array<std::int64_t, 3>{2, -1, 1}));
+  EXPECT_EQ(voxel_at(line, x_reaches, Side::before, counts), (std::array<std::int64_t, 3>{1, 0, 1}));
+}
+
+// Two crossings 2^-60 apart in time: their rounded times are equal, the exact order is not.
+TEST(Instant, NearTiesAreOrderedExactly) {
+  const Ray<double> ray{{0, 0x1p-60, 0}, {1, 1, 1}, 0, 4};
+  const Line line = Line::of(ray, Convention::node);
+  exact::PathCounts counts;
+  const Instant x{0, 1.0}, y{1, 1.0};  // t = 1 and t = 1 - 2^-60, which rounds to 1
+  EXPECT_EQ(round_instant<double>(line, y, counts), 1.0);
+  EXPECT_EQ(compare(line, x, y, counts), 1);
+  EXPECT_EQ(compare(line, y, x, counts), -1);
+  EXPECT_EQ(compare(line, y, Instant{-1, 1.0}, counts), -1);
+  // At x's crossing (t = 1) y is already past 1 and z is on 1: the voxel is (1, 1, 1); at y's,
+  // x and z are still below 1.
+  EXPECT_EQ(voxel_at(line, x, Side::at, counts), (std::array<std::int64_t, 3>{1, 1, 1}));
+  EXPECT_EQ(voxel_at(line, y, Side::at, counts), (std::array<std::int64_t, 3>{0, 1, 0}));
+  EXPECT_GT(counts.location_fallbacks, 0u);  // 2^-60 is inside every filter's slack
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(compare(line, Instant{-1, -inf}, x, counts), -1);
+  EXPECT_EQ(compare(line, Instant{-1, inf}, x, counts), 1);
+}
+
+// A crossing's rounded time is the one exact mode reports for it.
+TEST(Instant, RoundingIsExactModes) {
+  const Ray<float> ray{{0.1f, 0.3f, -0.7f}, {0.37f, -1.3f, 0.011f}, 0, 20};
+  const Line line = Line::of(ray, Convention::cell);
+  ExactCrossings<float> crossings(ray);
+  exact::PathCounts counts;
+  for (int a = 0; a < 3; ++a)
+    for (double b : {0.5, -1.5, 2.5, -7.5}) {
+      const float expected = crossings.crossing(a, b).time;
+      EXPECT_EQ(round_instant<float>(line, Instant{a, b}, counts), expected) << a << " " << b;
+    }
+}
+
+}  // namespace
+}  // namespace celldda::tree

@@ -1,0 +1,327 @@
+// The hierarchical traversal's invariant (celldda/tree/tree_dda.hpp) on seeded random trees
+// held in sets: every query equals, bit for bit, what the flat exact traversal of the same ray
+// gives, filtered by the sets (active voxels, tiles, children): the active voxels (tiles
+// expanded and whole), the first active voxel, the spans and the nodes visited at every level.
+// Trees with small blocks (so that rays cross many of them) and OpenVDB's sizes, near the
+// origin and near both ends of int32; both conventions, both precisions; early stops;
+// semi-infinite rays (OpenVDB #1710) over empty and tiled trees.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include "celldda/tree/tree_queries.hpp"
+#include "support/random_tree.hpp"
+#include "support/set_tree.hpp"
+#include "support/trace_list.hpp"
+
+namespace celldda {
+namespace {
+
+using tree::ActiveEntry;
+using tree::NodeState;
+using tree::NodeVisit;
+using tree::Span;
+using tree::Tiles;
+
+// Times compare as values: the exact time 0 has no sign, and the flat traversal's -0 or +0
+// depends on which of the axes that cross at 0 it reads (the gate compares by value too).
+// Every other time is one bit pattern.
+template <class T>
+bool same_time(T x, T y) {
+  return x == y;
+}
+
+template <class T>
+std::string describe(const NodeVisit<T>& v) {
+  char text[160];
+  std::snprintf(text, sizeof text, "%d %d %d %a %a level %u state %d", v.origin[0], v.origin[1],
+                v.origin[2], double(v.t_enter), double(v.t_exit), v.level, int(v.state));
+  return text;
+}
+
+template <class T>
+std::string describe(const ActiveEntry<T>& e) {
+  char text[160];
+  std::snprintf(text, sizeof text, "%d %d %d %a %a level %u", e.ijk[0], e.ijk[1], e.ijk[2],
+                double(e.t_enter), double(e.t_exit), e.level);
+  return text;
+}
+
+template <class T>
+std::vector<ActiveEntry<T>> tree_active(const testing::SetTree<3>& tree, const Ray<T>& ray,
+                                        Convention convention, Tiles tiles) {
+  std::vector<ActiveEntry<T>> list;
+  const auto result = tree::for_each_active(tree, ray, convention, tiles, [&](const ActiveEntry<T>& e) {
+    list.push_back(e);
+    return true;
+  });
+  EXPECT_EQ(result.error, RayError::none);
+  EXPECT_FALSE(result.stopped);
+  return list;
+}
+
+// The flat exact level-0 list filtered by the sets: tiles expanded, or merged per tile.
+template <class T>
+std::vector<ActiveEntry<T>> reference_active(const testing::SetTree<3>& tree,
+                                             const std::vector<Entry<T>>& flat, Tiles tiles) {
+  std::vector<ActiveEntry<T>> list;
+  Index3 last_tile{};
+  int last_tile_level = -1;
+  for (const Entry<T>& e : flat) {
+    if (!tree.is_active(e.ijk)) {
+      last_tile_level = -1;
+      continue;
+    }
+    int tile_level = -1;
+    for (int k = 0; k < 3 && tiles == Tiles::whole; ++k)
+      if (tree.state(k, e.ijk) == NodeState::active && tree.reachable(k, e.ijk)) tile_level = k;
+    if (tile_level < 0) {
+      list.push_back({e.ijk, e.t_enter, e.t_exit, 0});
+      last_tile_level = -1;
+      continue;
+    }
+    const Index3 origin = tree.block(tile_level, e.ijk);
+    if (tile_level == last_tile_level && origin == last_tile) {
+      list.back().t_exit = e.t_exit;
+    } else {
+      list.push_back({origin, e.t_enter, e.t_exit, tree.block_log2(tile_level)});
+    }
+    last_tile = origin;
+    last_tile_level = tile_level;
+  }
+  return list;
+}
+
+template <class T>
+std::vector<Span<T>> reference_spans(const testing::SetTree<3>& tree, const std::vector<Entry<T>>& flat) {
+  std::vector<Span<T>> spans;
+  bool open = false;
+  for (const Entry<T>& e : flat) {
+    if (!tree.is_active(e.ijk)) {
+      open = false;
+    } else if (open) {
+      spans.back().t_exit = e.t_exit;
+    } else {
+      spans.push_back({e.t_enter, e.t_exit});
+      open = true;
+    }
+  }
+  return spans;
+}
+
+template <class T>
+void expect_same(const std::vector<ActiveEntry<T>>& got, const std::vector<ActiveEntry<T>>& want,
+                 const std::string& what) {
+  EXPECT_EQ(got.size(), want.size()) << what;
+  for (std::size_t i = 0; i < std::min(got.size(), want.size()); ++i) {
+    const bool same = got[i].ijk == want[i].ijk && same_time(got[i].t_enter, want[i].t_enter) &&
+                      same_time(got[i].t_exit, want[i].t_exit) && got[i].level == want[i].level;
+    ASSERT_TRUE(same) << what << "\nentry " << i << ": got " << describe(got[i]) << ", want "
+                      << describe(want[i]);
+  }
+}
+
+// Every query of one ray against the flat traversal over [t0, t1] (`flat_ray`: the same ray,
+// or with a finite t1 past the tree for a semi-infinite one). Returns false, checking nothing,
+// when the flat traversal rejects the ray for an end beyond int32 (near the ends of int32 a
+// float origin rounds to multiples of 256 and may land outside), which the tree only clips.
+// Active voxels and zero-length ones among them, over all rays checked: evidence that the
+// rays meet the trees and their ties.
+struct Tally {
+  std::uint64_t active = 0;
+  std::uint64_t zero_length = 0;
+};
+Tally tally;
+
+template <class T>
+bool check_ray(const testing::SetTree<3>& tree, const Ray<T>& ray, const Ray<T>& flat_ray,
+               Convention convention) {
+  const std::string what = std::string(convention == Convention::cell ? "cell " : "node ") +
+                           (sizeof(T) == 4 ? "float " : "double ") + testing::ray_text(ray);
+  const auto flat = testing::trace_list(flat_ray, {convention, 0});
+  if (flat.result.error == RayError::index_out_of_range) return false;
+  EXPECT_EQ(flat.result.error, RayError::none) << what;
+  EXPECT_FALSE(flat.result.truncated) << what;
+
+  const auto expanded = tree_active(tree, ray, convention, Tiles::expanded);
+  tally.active += expanded.size();
+  for (const auto& e : expanded) tally.zero_length += e.t_enter == e.t_exit;
+  expect_same(expanded, reference_active(tree, flat.entries, Tiles::expanded), what + " expanded");
+  expect_same(tree_active(tree, ray, convention, Tiles::whole),
+              reference_active(tree, flat.entries, Tiles::whole), what + " whole");
+
+  const std::optional<ActiveEntry<T>> first = tree::first_active(tree, ray, convention);
+  EXPECT_EQ(first.has_value(), !expanded.empty()) << what;
+  if (first && !expanded.empty()) expect_same<T>({*first}, {expanded.front()}, what + " first");
+
+  std::vector<Span<T>> spans;
+  tree::for_each_span(tree, ray, convention, [&](const Span<T>& s) {
+    spans.push_back(s);
+    return true;
+  });
+  const auto want_spans = reference_spans(tree, flat.entries);
+  EXPECT_EQ(spans.size(), want_spans.size()) << what;
+  for (std::size_t i = 0; i < std::min(spans.size(), want_spans.size()); ++i)
+    EXPECT_TRUE(same_time(spans[i].t_enter, want_spans[i].t_enter) &&
+                same_time(spans[i].t_exit, want_spans[i].t_exit))
+        << what << " span " << i << ": got " << spans[i].t_enter << " " << spans[i].t_exit
+        << ", want " << want_spans[i].t_enter << " " << want_spans[i].t_exit;
+
+  // Nodes: per level, the flat traversal at that level's block size, where the walk reaches
+  // (the parent is a child; at the top, inside the bounds).
+  std::array<std::vector<NodeVisit<T>>, 3> visits;
+  tree::for_each_node(tree, ray, convention, [&](const NodeVisit<T>& v) {
+    for (int k = 0; k < 3; ++k)
+      if (tree.block_log2(k) == v.level) visits[k].push_back(v);
+    return true;
+  });
+  Index3 lo{}, hi{};
+  const bool any = tree.bounds(lo, hi);
+  for (int k = 0; k < 3; ++k) {
+    const auto level_list = testing::trace_list(flat_ray, {convention, tree.block_log2(k)});
+    std::vector<NodeVisit<T>> want;
+    for (const Entry<T>& e : level_list.entries) {
+      bool in_bounds = any;
+      for (int a = 0; a < 3; ++a) in_bounds = in_bounds && lo[a] <= e.ijk[a] && e.ijk[a] <= hi[a];
+      if (in_bounds && tree.reachable(k, e.ijk))
+        want.push_back({e.ijk, e.t_enter, e.t_exit, tree.block_log2(k), tree.state(k, e.ijk)});
+    }
+    EXPECT_EQ(visits[k].size(), want.size()) << what << " level " << k;
+    for (std::size_t i = 0; i < std::min(want.size(), visits[k].size()); ++i)
+      EXPECT_TRUE(visits[k][i].origin == want[i].origin && visits[k][i].state == want[i].state &&
+                  same_time(visits[k][i].t_enter, want[i].t_enter) &&
+                  same_time(visits[k][i].t_exit, want[i].t_exit))
+          << what << " level " << k << " node " << i << ": got " << describe(visits[k][i])
+          << ", want " << describe(want[i]);
+  }
+
+  // Early stop: the first two active entries, then nothing more.
+  std::vector<ActiveEntry<T>> two;
+  const auto stopped = tree::for_each_active(tree, ray, convention, Tiles::expanded, [&](const ActiveEntry<T>& e) {
+    two.push_back(e);
+    return two.size() < 2;
+  });
+  EXPECT_EQ(stopped.stopped, expanded.size() >= 2) << what;
+  expect_same(two, std::vector<ActiveEntry<T>>(expanded.begin(), expanded.begin() + std::min<std::size_t>(2, expanded.size())), what + " stop");
+  return true;
+}
+
+testing::SetTree<3> build(const std::array<unsigned, 3>& log2, const testing::TreeRecipe& recipe) {
+  testing::SetTree<3> tree(log2);
+  for (const Index3& v : recipe.voxels) tree.add_voxel(v);
+  for (const auto& [k, v] : recipe.tiles) tree.add_tile(k, v);
+  return tree;
+}
+
+struct Config {
+  const char* name;
+  std::array<unsigned, 3> log2;
+  std::array<int, 3> tile_radius;
+  std::int64_t base;  // the clusters' centres are near (base, base, base)
+};
+
+class TreeTraversal : public ::testing::TestWithParam<Config> {};
+
+TEST_P(TreeTraversal, EveryQueryIsTheFlatTraversalFiltered) {
+  const Config& config = GetParam();
+  const std::uint64_t seed = 20261216;
+  std::printf("seed %llu, tree %s\n", static_cast<unsigned long long>(seed), config.name);
+  std::mt19937_64 random(seed);
+  const int top = 1 << config.log2[0];
+  int checked = 0, skipped = 0;
+  tally = {};
+  for (int trial = 0; trial < 12; ++trial) {
+    const auto recipe = testing::random_tree<3>(random, 3, 150, 3, 3, config.tile_radius, [&](auto& r) {
+      std::uniform_int_distribution<int> offset(-2 * top, 2 * top);
+      Index3 c{};
+      for (int a = 0; a < 3; ++a) c[a] = static_cast<std::int32_t>(config.base + offset(r));
+      return c;
+    });
+    const testing::SetTree<3> tree = build(config.log2, recipe);
+    for (int i = 0; i < 40; ++i) {
+      for (Convention convention : {Convention::cell, Convention::node}) {
+        const auto ray_d = testing::aimed_ray<double>(random, recipe, 3);
+        (check_ray(tree, ray_d, ray_d, convention) ? checked : skipped) += 1;
+        const auto ray_f = testing::aimed_ray<float>(random, recipe, 3);
+        (check_ray(tree, ray_f, ray_f, convention) ? checked : skipped) += 1;
+        if (HasFailure()) return;
+      }
+    }
+  }
+  std::printf("%d rays checked, %d beyond int32 for the flat traversal; %llu active voxels met, "
+              "%llu of them zero-length\n", checked, skipped,
+              static_cast<unsigned long long>(tally.active),
+              static_cast<unsigned long long>(tally.zero_length));
+  EXPECT_GT(checked, 3 * skipped);
+  EXPECT_GT(tally.active, static_cast<unsigned>(checked));
+  EXPECT_GT(tally.zero_length, 0u);
+}
+
+constexpr std::int64_t int32_top = std::numeric_limits<std::int32_t>::max();
+constexpr std::int64_t int32_bottom = std::numeric_limits<std::int32_t>::min();
+
+INSTANTIATE_TEST_SUITE_P(
+    Trees, TreeTraversal,
+    ::testing::Values(Config{"small_blocks_4_2_1", {4, 2, 1}, {12, 6, 3}, 0},
+                      Config{"openvdb_sizes_12_7_3", {12, 7, 3}, {40, 20, 8}, -100},
+                      Config{"near_int32_top", {4, 2, 1}, {12, 6, 3}, int32_top - 200},
+                      Config{"near_int32_bottom", {5, 3, 1}, {12, 6, 3}, int32_bottom + 200}),
+    [](const auto& test) { return std::string(test.param.name); });
+
+// OpenVDB #1710: a semi-infinite ray over an empty tree ends at once, with nothing.
+TEST(TreeTraversalSemiInfinite, EmptyTreeEndsAtOnce) {
+  const testing::SetTree<3> empty({12, 7, 3});
+  const Ray<float> ray{{0.5f, 0.25f, -3}, {1, 0.5f, 0.25f}, 0, std::numeric_limits<float>::infinity()};
+  int calls = 0;
+  const auto result = tree::for_each_node(empty, ray, Convention::node, [&](const NodeVisit<float>&) {
+    ++calls;
+    return true;
+  });
+  EXPECT_EQ(result.error, RayError::none);
+  EXPECT_EQ(calls, 0);
+  EXPECT_FALSE(tree::first_active(empty, ray, Convention::cell).has_value());
+}
+
+// The same over a tree of one top-level active tile and a leaf beside it: the answers are the
+// flat traversal's up to a finite t1 past the tree (where nothing more is active).
+TEST(TreeTraversalSemiInfinite, TiledTreeIsTheFlatTraversalUpToPastTheTree) {
+  testing::SetTree<3> tiled({5, 3, 1});
+  tiled.add_tile(0, {40, 0, 0});
+  tiled.add_voxel({-3, 1, 2});
+  tiled.add_tile(2, {-7, 1, 2});
+  for (Convention convention : {Convention::cell, Convention::node}) {
+    const Ray<double> ray{{-20.25, 1.25, 2.25}, {1, 0.001, -0.001}, 0, std::numeric_limits<double>::infinity()};
+    Ray<double> finite = ray;
+    finite.t1 = 200;  // past x = 64, the tile's far face; y, z stay in voxels 1 and 2
+    EXPECT_TRUE(check_ray(tiled, ray, finite, convention));
+    const Ray<float> ray_f{{-20.25f, 1.25f, 2.25f}, {1, 0.001f, -0.001f}, 0, std::numeric_limits<float>::infinity()};
+    Ray<float> finite_f = ray_f;
+    finite_f.t1 = 200;
+    EXPECT_TRUE(check_ray(tiled, ray_f, finite_f, convention));
+  }
+}
+
+// Rejections: the reasons of validate(), with infinite t allowed.
+TEST(TreeTraversalRejects, InvalidRays) {
+  testing::SetTree<3> tree({4, 2, 1});
+  tree.add_voxel({0, 0, 0});
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const auto error_of = [&](const Ray<double>& ray) {
+    RayError error = RayError::none;
+    EXPECT_FALSE(tree::first_active(tree, ray, Convention::cell, &error).has_value());
+    return error;
+  };
+  EXPECT_EQ(error_of({{nan, 0, 0}, {1, 0, 0}, 0, 1}), RayError::non_finite);
+  EXPECT_EQ(error_of({{0, 0, 0}, {1, 0, 0}, nan, 1}), RayError::non_finite);
+  EXPECT_EQ(error_of({{0, 0, 0}, {0, 0, 0}, 0, 1}), RayError::zero_direction);
+  EXPECT_EQ(error_of({{0, 0, 0}, {1, 0, 0}, 2, 1}), RayError::reversed_range);
+  EXPECT_EQ(error_of({{-5, 0, 0}, {1, 0, 0}, -std::numeric_limits<double>::infinity(), 0}), RayError::none);
+}
+
+}  // namespace
+}  // namespace celldda
