@@ -14,3 +14,10 @@ run(${CMAKE_COMMAND} -S ${CONSUMER} -B ${WORK}/consumer -G ${GENERATOR} -DCMAKE_
     -DCMAKE_PREFIX_PATH=${WORK}/prefix)
 run(${CMAKE_COMMAND} --build ${WORK}/consumer)
 run(${WORK}/consumer/consumer)
+# CONSUMER_OPENVDB (optional): the outside project that uses the `openvdb` component.
+if(CONSUMER_OPENVDB)
+  run(${CMAKE_COMMAND} -S ${CONSUMER_OPENVDB} -B ${WORK}/consumer_openvdb -G ${GENERATOR}
+      -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${WORK}/prefix)
+  run(${CMAKE_COMMAND} --build ${WORK}/consumer_openvdb)
+  run(${WORK}/consumer_openvdb/consumer_openvdb)
+endif()

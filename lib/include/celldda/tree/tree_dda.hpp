@@ -9,7 +9,9 @@
 // the t_enter and t_exit, bit for bit, that the flat exact level-0 traversal of the same ray
 // (ExactDDA, the contract's list) gives that voxel, in the same order, zero-length entries
 // included; a tile reported whole has its first voxel's t_enter and its last voxel's t_exit,
-// and a visited node the times of the flat exact traversal at its level. It holds because
+// and a visited node the times of the flat exact traversal at its level. (One exception to
+// "bit for bit": an exact time 0 may come out as -0 where the flat list has +0 or back, since
+// 0 / d takes the sign of whichever tied axis a list reads; as values they are equal.) It holds because
 // every time reported is a crossing instant (or t0, t1) correctly rounded, and every list
 // restarted inside an entry is that entry's part of the finer list: a finer iterator's first
 // and last voxels are the exact voxels at the entry's exact end instants.

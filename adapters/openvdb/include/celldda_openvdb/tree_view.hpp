@@ -1,0 +1,120 @@
+// An OpenVDB tree as a celldda tree view (celldda/tree/tree_view.hpp): any tree configuration
+// (the block sizes come from the tree's own node types, its NodeChain, never a fixed 5-4-3)
+// and any value type (FloatGrid, DoubleGrid, BoolGrid, MaskGrid, Vec3fGrid, PointIndexGrid,
+// PointDataGrid, level sets). Index-space rays only: the grid's transform is not applied.
+//
+// The view reads the tree and never writes it, keeps no cache and holds no ValueAccessor:
+// each traversal's node pointers, in its own stack, are its accessor state, so one view serves
+// any number of threads at once while nobody modifies the grid.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+
+#include <openvdb/openvdb.h>
+
+#include "celldda/ray.hpp"
+#include "celldda/tree/tree_queries.hpp"
+#include "celldda/tree/tree_view.hpp"
+
+namespace celldda::vdb {
+
+/// The tree view of an OpenVDB tree of type TreeT. The tree must outlive the view and must not
+/// change while queries run.
+template <class TreeT>
+class TreeView {
+  using RootT = typename TreeT::RootNodeType;
+  // Leaf first, root last: NodeChain::Get<0> is the leaf, Get<RootT::LEVEL> the root.
+  using NodeChain = typename RootT::NodeChainType;
+
+ public:
+  /// Levels of blocks: the root's children (k = 0) down to the leaves (k = depth - 1).
+  static constexpr int depth = static_cast<int>(RootT::LEVEL);
+  /// A node of the tree: the root, an internal node or a leaf, by level.
+  using Handle = const void*;
+
+  explicit TreeView(const TreeT& tree) : root_(tree.root()) {
+    fill_log2<0>();
+    const std::int64_t edge = std::int64_t{1} << log2_[0];
+    const auto include = [&](const ::openvdb::Coord& origin) {
+      for (int a = 0; a < 3; ++a) {
+        const std::int32_t top = static_cast<std::int32_t>(origin[a] + (edge - 1));
+        lo_[a] = has_bounds_ ? std::min(lo_[a], origin[a]) : origin[a];
+        hi_[a] = has_bounds_ ? std::max(hi_[a], top) : top;
+      }
+      has_bounds_ = true;
+    };
+    for (auto child = root_.cbeginChildOn(); child; ++child) include(child->origin());
+    for (auto tile = root_.cbeginValueOn(); tile; ++tile) include(tile.getCoord());
+  }
+
+  unsigned block_log2(int k) const { return log2_[k]; }
+  Handle root() const { return &root_; }
+
+  bool bounds(Index3& lo, Index3& hi) const {
+    lo = lo_;
+    hi = hi_;
+    return has_bounds_;
+  }
+
+  tree::NodeState probe(int k, Handle parent, const Index3& origin, Handle& child) const {
+    return probe_from<0>(k, parent, ::openvdb::Coord(origin[0], origin[1], origin[2]), child);
+  }
+
+ private:
+  // Level k's blocks are the nodes of chain index depth - 1 - k; its TOTAL is their log2 edge.
+  template <int K>
+  void fill_log2() {
+    if constexpr (K < depth) {
+      log2_[K] = NodeChain::template Get<depth - 1 - K>::TOTAL;
+      fill_log2<K + 1>();
+    }
+  }
+
+  template <int K>
+  tree::NodeState probe_from(int k, Handle parent, const ::openvdb::Coord& xyz, Handle& child) const {
+    if constexpr (K < depth) {
+      if (k != K) return probe_from<K + 1>(k, parent, xyz, child);
+    }
+    return probe_at<K>(parent, xyz, child);
+  }
+
+  template <int K>
+  tree::NodeState probe_at(Handle parent, const ::openvdb::Coord& xyz, Handle& child) const {
+    if constexpr (K == depth) {  // a voxel of a leaf
+      using LeafT = typename NodeChain::template Get<0>;
+      return static_cast<const LeafT*>(parent)->isValueOn(xyz) ? tree::NodeState::active
+                                                               : tree::NodeState::inactive;
+    } else if constexpr (K == 0) {  // a block of the root's table
+      using ChildT = typename RootT::ChildNodeType;
+      if (const ChildT* node = root_.template probeConstNode<ChildT>(xyz)) {
+        child = node;
+        return tree::NodeState::child;
+      }
+      return root_.isValueOn(xyz) ? tree::NodeState::active : tree::NodeState::inactive;
+    } else {  // a block of an internal node: its child and value masks say which
+      using ParentT = typename NodeChain::template Get<depth - K>;
+      const auto* node = static_cast<const ParentT*>(parent);
+      const ::openvdb::Index n = ParentT::coordToOffset(xyz);
+      if (node->isChildMaskOn(n)) {
+        child = node->getTable()[n].getChild();
+        return tree::NodeState::child;
+      }
+      return node->isValueMaskOn(n) ? tree::NodeState::active : tree::NodeState::inactive;
+    }
+  }
+
+  const RootT& root_;
+  std::array<unsigned, depth> log2_{};
+  Index3 lo_{};
+  Index3 hi_{};
+  bool has_bounds_ = false;
+};
+
+/// The view of a grid's tree (the grid must outlive it).
+template <class GridT>
+TreeView<typename GridT::TreeType> view_of(const GridT& grid) {
+  return TreeView<typename GridT::TreeType>(grid.tree());
+}
+
+}  // namespace celldda::vdb
