@@ -26,6 +26,7 @@ add_executable(celldda-oracle
   tool/trace_options.cpp)
 target_link_libraries(celldda-oracle PRIVATE celldda_oracle celldda_project_options)
 
+add_subdirectory(trees)
 add_subdirectory(gate)
 if(CELLDDA_BUILD_TESTS)
   add_subdirectory(tests)

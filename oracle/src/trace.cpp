@@ -10,6 +10,7 @@
 #include <gmpxx.h>
 
 #include "axis_crossings.hpp"
+#include "celldda_oracle/exact_range.hpp"
 #include "celldda_oracle/oracle.hpp"
 #include "exact_ray.hpp"
 #include "membership.hpp"
@@ -102,6 +103,30 @@ Answer trace(const std::array<double, 8>& ray, Grid grid, std::size_t max_entrie
   answer.entries = std::move(runs.entries());
   answer.truncated = runs.truncated();
   return answer;
+}
+
+namespace {
+
+ExactRay exact_line(const Line& line, const mpq_class& t_low, const mpq_class& t_high) {
+  ExactRay exact = to_exact({line[0], line[1], line[2], line[3], line[4], line[5], 0, 0});
+  exact.t0 = t_low;
+  exact.t1 = t_high;
+  return exact;
+}
+
+}  // namespace
+
+std::vector<ExactEntry> trace_exact_range(const Line& line, Grid grid, const mpq_class& t_low,
+                                          const mpq_class& t_high, std::size_t max_entries,
+                                          bool& truncated) {
+  RunLengthList runs(max_entries);
+  sample_pieces(exact_line(line, t_low, t_high), grid, runs);
+  truncated = runs.truncated();
+  return std::move(runs.entries());
+}
+
+Index3 cell_at(const Line& line, Grid grid, const mpq_class& t) {
+  return Membership(exact_line(line, t, t), grid).at(t);
 }
 
 }  // namespace celldda::oracle

@@ -1,0 +1,211 @@
+// The brute-force reference for tree queries: the oracle's own exact level-0 traversal of the
+// ray, filtered by the grid's isValueOn read through OpenVDB, and the spans, first active
+// voxel and visited nodes derived from that list. It shares nothing with the library's
+// stepping or tree walking: the ray is looked at only near each leaf and active tile (their
+// boxes from OpenVDB's own iterators, each clipped in exact rationals, traced by the oracle
+// over that exact range), so that far-apart nodes cost their own size, not the space between.
+//
+// Times are exact rationals; rounded() gives them in the ray's precision.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include <CGAL/Exact_rational.h>
+#include <openvdb/openvdb.h>
+
+#include "celldda/ray.hpp"
+#include "celldda_oracle/exact_range.hpp"
+#include "celldda_oracle/oracle.hpp"
+#include "celldda_oracle/rounding.hpp"
+
+namespace celldda::oracle::trees {
+
+using Rational = CGAL::Exact_rational;
+
+/// A maximal run of consecutive active entries of the flat list: its exact ends.
+struct ExactSpan {
+  Rational t_enter;
+  Rational t_exit;
+};
+
+/// A block of one tree level on the flat list at that level, where a tree walk reaches it:
+/// its origin, exact times and what OpenVDB holds there.
+struct ExactNode {
+  ExactEntry entry;
+  unsigned level;     ///< log2 of the block's edge in voxels
+  int state;          ///< 0 inactive, 1 active tile, 2 child (tree::NodeState's order)
+};
+
+/// The reference answers for one ray (a line and [t0, t1], both finite) through one tree.
+template <class TreeT>
+class TreeReference {
+  using RootT = typename TreeT::RootNodeType;
+  static constexpr int depth = static_cast<int>(RootT::LEVEL);
+
+ public:
+  TreeReference(const TreeT& tree, const Line& line, double t0, double t1, Convention convention)
+      : tree_(tree), line_(line), t0_(t0), t1_(t1), convention_(convention),
+        h_(convention == Convention::cell ? Rational(1, 2) : Rational(0)) {}
+
+  /// Every active voxel the ray passes, in order, with its exact times.
+  std::vector<ExactEntry> active_voxels() const {
+    std::vector<ExactEntry> list;
+    const auto keep = [&](const ::openvdb::CoordBBox& box) {
+      for (ExactEntry& e : trace_box(box, 0, no_cap)) {
+        if (tree_.isValueOn(::openvdb::Coord(e.ijk[0], e.ijk[1], e.ijk[2]))) list.push_back(std::move(e));
+      }
+    };
+    for (auto leaf = tree_.cbeginLeaf(); leaf; ++leaf) keep(leaf->getNodeBoundingBox());
+    auto tile = tree_.cbeginValueOn();
+    tile.setMaxDepth(tile.getLeafDepth() - 1);  // tiles only, at every level
+    for (; tile; ++tile) keep(tile.getBoundingBox());
+    std::sort(list.begin(), list.end(), [](const ExactEntry& a, const ExactEntry& b) {
+      return a.t_enter != b.t_enter ? a.t_enter < b.t_enter : a.t_exit < b.t_exit;
+    });
+    return list;
+  }
+
+  /// The spans of a list from active_voxels(): consecutive active entries A, B are one span
+  /// when B enters where A exits and nothing comes between, that is, c at that instant is A's
+  /// voxel or B's (otherwise a zero-length entry of an inactive voxel lies between them).
+  std::vector<ExactSpan> spans(const std::vector<ExactEntry>& active) const {
+    std::vector<ExactSpan> list;
+    for (std::size_t i = 0; i < active.size(); ++i) {
+      const ExactEntry& e = active[i];
+      if (i > 0 && list.back().t_exit == e.t_enter) {
+        const Index3 between = cell_at(line_, {convention_, 0}, e.t_enter);
+        if (between == active[i - 1].ijk || between == e.ijk) {
+          list.back().t_exit = e.t_exit;
+          continue;
+        }
+      }
+      list.push_back({e.t_enter, e.t_exit});
+    }
+    return list;
+  }
+
+  /// The blocks a walk examines at each level k (0: the root's children), each level's list in
+  /// order: the flat list at that level's block size inside the root's bounds (k = 0) or inside
+  /// each child node of level k - 1. Empty and false when a level has more than `cap` entries.
+  bool nodes(std::array<std::vector<ExactNode>, depth>& levels, std::size_t cap) const {
+    bool whole = true;
+    for (auto& level : levels) level.clear();
+    // Level 0: the box of the root's children and active tiles.
+    std::optional<::openvdb::CoordBBox> bounds;
+    const auto include = [&](const ::openvdb::Coord& origin) {
+      const ::openvdb::CoordBBox box(origin, origin.offsetBy(RootT::ChildNodeType::DIM - 1));
+      if (bounds) bounds->expand(box); else bounds = box;
+    };
+    for (auto child = tree_.root().cbeginChildOn(); child; ++child) include(child->origin());
+    for (auto tile = tree_.root().cbeginValueOn(); tile; ++tile) include(tile.getCoord());
+    if (bounds) whole = add_nodes(levels[0], *bounds, 0, cap) && whole;
+    // Level k > 0: inside every node of OpenVDB level depth - k (the parents).
+    for (auto node = tree_.cbeginNode(); node; ++node) {
+      const int openvdb_level = static_cast<int>(node.getLevel());
+      const int k = depth - openvdb_level;
+      if (k < 1 || k >= depth) continue;
+      ::openvdb::CoordBBox box;
+      node.getBoundingBox(box);
+      whole = add_nodes(levels[k], box, k, cap) && whole;
+    }
+    for (auto& level : levels)
+      std::sort(level.begin(), level.end(), [](const ExactNode& a, const ExactNode& b) {
+        return a.entry.t_enter != b.entry.t_enter ? a.entry.t_enter < b.entry.t_enter
+                                                  : a.entry.t_exit < b.entry.t_exit;
+      });
+    return whole;
+  }
+
+  /// log2 of the edge of level k's blocks, from OpenVDB's node types (chain index depth-1-k).
+  static unsigned block_log2(int k) {
+    std::array<unsigned, depth> totals{};
+    fill_totals<0>(totals);
+    return totals[depth - 1 - k];
+  }
+
+ private:
+  static constexpr std::size_t no_cap = static_cast<std::size_t>(-1);
+
+  template <int N>
+  static void fill_totals(std::array<unsigned, depth>& totals) {
+    if constexpr (N < depth) {
+      totals[N] = RootT::NodeChainType::template Get<N>::TOTAL;
+      fill_totals<N + 1>(totals);
+    }
+  }
+
+  // The oracle's list at block level `level` over the exact times the ray is in `box`: their
+  // closed hull [low, high], less an end entry whose point lies outside the box (where the
+  // ray enters or leaves through a face that belongs to the neighbour; its index may even be
+  // beyond int32). Strictly between low and high the point is inside the box on every axis.
+  std::vector<ExactEntry> trace_box(const ::openvdb::CoordBBox& box, unsigned level,
+                                    std::size_t cap, bool* truncated = nullptr) const {
+    Rational low = t0_, high = t1_;
+    std::array<Rational, 3> lower, upper;
+    for (int a = 0; a < 3; ++a) {
+      const Rational o = line_[a], d = line_[3 + a];
+      lower[a] = Rational(box.min()[a]) - h_;
+      upper[a] = Rational(box.max()[a]) + 1 - h_;
+      if (d == 0) {
+        if (!(lower[a] <= o && o < upper[a])) return {};
+        continue;
+      }
+      Rational enter = (lower[a] - o) / d, leave = (upper[a] - o) / d;
+      if (d < 0) std::swap(enter, leave);
+      low = std::max(low, enter);
+      high = std::min(high, leave);
+    }
+    if (low > high) return {};
+    const auto inside_at = [&](const Rational& t) {
+      for (int a = 0; a < 3; ++a) {
+        const Rational x = Rational(line_[a]) + t * Rational(line_[3 + a]);
+        if (!(lower[a] <= x && x < upper[a])) return false;
+      }
+      return true;
+    };
+    bool cut = false;
+    std::vector<ExactEntry> traced = trace_exact_range(line_, {convention_, level}, low, high, cap, cut);
+    if (truncated != nullptr) *truncated = cut;
+    if (!traced.empty() && !cut && !inside_at(high)) traced.pop_back();
+    if (!traced.empty() && !inside_at(low)) traced.erase(traced.begin());
+    return traced;
+  }
+
+  bool add_nodes(std::vector<ExactNode>& out, const ::openvdb::CoordBBox& box, int k,
+                 std::size_t cap) const {
+    bool cut = false;
+    const unsigned level = block_log2(k);
+    for (ExactEntry& e : trace_box(box, level, cap, &cut)) {
+      const ::openvdb::Coord xyz(e.ijk[0], e.ijk[1], e.ijk[2]);
+      // The depth (0 = root) of the node that holds this block's value: deeper than the
+      // block's parent (depth k) means the block is a child; at k, a tile.
+      const int value_depth = tree_.getValueDepth(xyz);
+      int state = 0;
+      if (value_depth > k) state = 2;
+      else if (value_depth == k && tree_.isValueOn(xyz)) state = 1;
+      out.push_back({std::move(e), level, state});
+    }
+    return !cut;
+  }
+
+  const TreeT& tree_;
+  Line line_;
+  Rational t0_;
+  Rational t1_;
+  Convention convention_;
+  Rational h_;
+};
+
+/// An exact time in the ray's precision (contract section 4).
+template <class T>
+T rounded(const Rational& t) {
+  if constexpr (sizeof(T) == 4) return round_to_float(t);
+  else return round_to_double(t);
+}
+
+}  // namespace celldda::oracle::trees
