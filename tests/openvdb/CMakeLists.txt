@@ -1,0 +1,10 @@
+# The tree queries through the OpenVDB adapter against the oracle's tree reference: built when
+# the adapter is (OpenVDB found) and the oracle is. OpenVDB's headers stay in this executable.
+if(NOT TARGET celldda_openvdb OR NOT TARGET celldda_oracle_trees)
+  return()
+endif()
+add_executable(celldda_openvdb_tests tree_queries_openvdb_test.cpp)
+target_link_libraries(celldda_openvdb_tests PRIVATE
+  celldda::openvdb celldda_oracle_trees celldda_project_options GTest::gtest_main)
+target_include_directories(celldda_openvdb_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+gtest_discover_tests(celldda_openvdb_tests TEST_PREFIX "openvdb." DISCOVERY_MODE PRE_TEST)

@@ -1,0 +1,255 @@
+// The tree queries through the OpenVDB adapter (celldda::openvdb) against the oracle's brute
+// force (oracle/trees: the oracle's own exact voxel traversal near each leaf and active tile,
+// filtered by OpenVDB's isValueOn): every active voxel with its times, the first active
+// voxel, the spans and the nodes visited, on seeded random OpenVDB trees (a few clusters of
+// leaves, active and inactive tiles at every level, negative coordinates, clusters far apart
+// and near both ends of int32), random rays, both conventions, both precisions; every value
+// type the adapter promises; trees that are not 5-4-3; semi-infinite rays over empty and
+// tiled grids (OpenVDB #1710).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <openvdb/openvdb.h>
+#include <openvdb/points/PointDataGrid.h>
+#include <openvdb/tools/PointIndexGrid.h>
+
+#include "celldda_openvdb/tree_view.hpp"
+#include "celldda_oracle_trees/tree_reference.hpp"
+#include "support/random_tree.hpp"
+#include "support/trace_list.hpp"
+
+namespace celldda {
+namespace {
+
+using oracle::trees::rounded;
+using oracle::trees::TreeReference;
+using tree::ActiveEntry;
+using tree::NodeVisit;
+using tree::Span;
+using tree::Tiles;
+
+constexpr std::uint64_t seed = 8202612;
+constexpr std::size_t node_cap = 20000;  // levels with more entries are not compared
+
+// Builds the recipe into a tree of type TreeT: voxels on, then tiles (OpenVDB level depth - k
+// holds level k's blocks as tiles; a tile replaces the nodes below it), every third tile
+// inactive. Voxels are switched on in their leaf's mask, which every leaf type allows (point
+// leaves refuse setValueOn); the values do not matter to the queries.
+template <class TreeT>
+TreeT build(const testing::TreeRecipe& recipe) {
+  using LeafT = typename TreeT::LeafNodeType;
+  constexpr int depth = static_cast<int>(TreeT::RootNodeType::LEVEL);
+  TreeT tree;
+  for (const Index3& v : recipe.voxels) {
+    const openvdb::Coord xyz(v[0], v[1], v[2]);
+    tree.touchLeaf(xyz)->getValueMask().setOn(LeafT::coordToOffset(xyz));
+  }
+  for (std::size_t i = 0; i < recipe.tiles.size(); ++i) {
+    const auto& [k, v] = recipe.tiles[i];
+    tree.addTile(static_cast<openvdb::Index>(depth - k), openvdb::Coord(v[0], v[1], v[2]),
+                 typename TreeT::ValueType(), i % 3 != 2);
+  }
+  return tree;
+}
+
+template <class T>
+std::string ray_label(const Ray<T>& ray, Convention convention) {
+  return std::string(convention == Convention::cell ? "cell " : "node ") +
+         (sizeof(T) == 4 ? "float " : "double ") + testing::ray_text(ray);
+}
+
+struct Tally {
+  int rays = 0;
+  std::uint64_t active = 0;
+  int node_levels_compared = 0;
+  int node_levels_too_long = 0;
+};
+
+// Every query of one ray against the reference. t1 = +inf is the largest finite T, as the
+// library takes it (tree_dda.hpp).
+template <class TreeT, class T>
+void check_ray(const TreeT& openvdb_tree, const Ray<T>& ray, Convention convention, Tally& tally) {
+  const std::string what = ray_label(ray, convention);
+  const vdb::TreeView<TreeT> view(openvdb_tree);
+  constexpr T largest = std::numeric_limits<T>::max();
+  const double t0 = std::max<double>(ray.t0, -largest), t1 = std::min<double>(ray.t1, largest);
+  const TreeReference<TreeT> reference(
+      openvdb_tree, {ray.origin[0], ray.origin[1], ray.origin[2], ray.direction[0], ray.direction[1], ray.direction[2]},
+      t0, t1, convention);
+  ++tally.rays;
+
+  const auto want = reference.active_voxels();
+  std::vector<ActiveEntry<T>> got;
+  const auto result = tree::for_each_active(view, ray, convention, Tiles::expanded, [&](const ActiveEntry<T>& e) {
+    got.push_back(e);
+    return true;
+  });
+  ASSERT_EQ(result.error, RayError::none) << what;
+  tally.active += got.size();
+  ASSERT_EQ(got.size(), want.size()) << what;
+  for (std::size_t i = 0; i < got.size(); ++i)
+    ASSERT_TRUE(got[i].ijk == want[i].ijk && got[i].t_enter == rounded<T>(want[i].t_enter) &&
+                got[i].t_exit == rounded<T>(want[i].t_exit))
+        << what << " entry " << i << ": got " << got[i].ijk[0] << " " << got[i].ijk[1] << " "
+        << got[i].ijk[2] << " " << got[i].t_enter << " " << got[i].t_exit << ", want "
+        << want[i].ijk[0] << " " << want[i].ijk[1] << " " << want[i].ijk[2] << " "
+        << rounded<T>(want[i].t_enter) << " " << rounded<T>(want[i].t_exit);
+
+  const auto first = tree::first_active(view, ray, convention);
+  ASSERT_EQ(first.has_value(), !want.empty()) << what;
+  if (first) {
+    EXPECT_EQ(first->ijk, want.front().ijk) << what;
+    EXPECT_EQ(first->t_enter, rounded<T>(want.front().t_enter)) << what;
+  }
+
+  std::vector<Span<T>> spans;
+  tree::for_each_span(view, ray, convention, [&](const Span<T>& s) {
+    spans.push_back(s);
+    return true;
+  });
+  const auto want_spans = reference.spans(want);
+  ASSERT_EQ(spans.size(), want_spans.size()) << what;
+  for (std::size_t i = 0; i < spans.size(); ++i)
+    ASSERT_TRUE(spans[i].t_enter == rounded<T>(want_spans[i].t_enter) &&
+                spans[i].t_exit == rounded<T>(want_spans[i].t_exit))
+        << what << " span " << i;
+
+  constexpr int depth = vdb::TreeView<TreeT>::depth;
+  std::array<std::vector<oracle::trees::ExactNode>, depth> want_nodes;
+  const bool whole = reference.nodes(want_nodes, node_cap);
+  std::array<std::vector<NodeVisit<T>>, depth> visits;
+  tree::for_each_node(view, ray, convention, [&](const NodeVisit<T>& v) {
+    for (int k = 0; k < depth; ++k)
+      if (view.block_log2(k) == v.level) visits[k].push_back(v);
+    return true;
+  });
+  if (!whole) {
+    ++tally.node_levels_too_long;
+    return;
+  }
+  for (int k = 0; k < depth; ++k) {
+    ++tally.node_levels_compared;
+    ASSERT_EQ(visits[k].size(), want_nodes[k].size()) << what << " level " << k;
+    for (std::size_t i = 0; i < visits[k].size(); ++i) {
+      const auto& w = want_nodes[k][i];
+      ASSERT_TRUE(visits[k][i].origin == w.entry.ijk && visits[k][i].level == w.level &&
+                  static_cast<int>(visits[k][i].state) == w.state &&
+                  visits[k][i].t_enter == rounded<T>(w.entry.t_enter) &&
+                  visits[k][i].t_exit == rounded<T>(w.entry.t_exit))
+          << what << " level " << k << " node " << i;
+    }
+  }
+}
+
+struct Layout {
+  const char* name;
+  std::vector<Index3> anchors;  // cluster centres are drawn near these
+  int anchor_spread;
+  int rays;  // per tree, convention and precision
+};
+
+template <class TreeT>
+void check_layout(const Layout& layout, int trees) {
+  std::printf("seed %llu, layout %s\n", static_cast<unsigned long long>(seed), layout.name);
+  std::mt19937_64 random(seed);
+  constexpr int depth = vdb::TreeView<TreeT>::depth;
+  std::array<int, depth> tile_radius{};
+  for (int k = 0; k < depth; ++k)
+    tile_radius[k] = 3 << TreeReference<TreeT>::block_log2(k);  // tiles within a few blocks
+  Tally tally;
+  for (int t = 0; t < trees; ++t) {
+    const auto recipe = testing::random_tree<depth>(random, 3, 150, 3, 2, tile_radius, [&](auto& r) {
+      std::uniform_int_distribution<std::size_t> which(0, layout.anchors.size() - 1);
+      std::uniform_int_distribution<int> offset(-layout.anchor_spread, layout.anchor_spread);
+      const Index3& anchor = layout.anchors[which(r)];
+      Index3 c{};
+      for (int a = 0; a < 3; ++a)
+        c[a] = static_cast<std::int32_t>(std::clamp<std::int64_t>(std::int64_t{anchor[a]} + offset(r), INT32_MIN + 8, INT32_MAX - 8));
+      return c;
+    });
+    const TreeT openvdb_tree = build<TreeT>(recipe);
+    for (int i = 0; i < layout.rays; ++i)
+      for (Convention convention : {Convention::cell, Convention::node}) {
+        check_ray(openvdb_tree, testing::aimed_ray<double>(random, recipe, 3), convention, tally);
+        check_ray(openvdb_tree, testing::aimed_ray<float>(random, recipe, 3), convention, tally);
+        if (::testing::Test::HasFailure()) return;
+      }
+  }
+  std::printf("%d rays, %llu active voxels, node levels compared %d (%d not: over %zu entries)\n",
+              tally.rays, static_cast<unsigned long long>(tally.active), tally.node_levels_compared,
+              tally.node_levels_too_long, node_cap);
+  EXPECT_GT(tally.active, static_cast<std::uint64_t>(tally.rays));  // the rays meet the trees
+  EXPECT_GT(tally.node_levels_compared, 0);
+}
+
+constexpr std::int32_t top = std::numeric_limits<std::int32_t>::max();
+constexpr std::int32_t bottom = std::numeric_limits<std::int32_t>::min();
+
+const Layout near_origin{"near_origin", {{0, 0, 0}, {-200, 100, -50}}, 300, 12};
+const Layout far_apart{"far_apart", {{0, 0, 0}, {1 << 16, -(1 << 16), 1 << 15}, {-(1 << 14), 1 << 16, -(1 << 16)}}, 40, 6};
+const Layout int32_ends{"int32_ends", {{top - 60, top - 60, top - 60}, {bottom + 60, bottom + 60, bottom + 60}, {top - 60, bottom + 60, 0}}, 40, 2};
+
+TEST(OpenVdbTreeQueries, FloatGridNearTheOrigin) { check_layout<openvdb::FloatTree>(near_origin, 4); }
+TEST(OpenVdbTreeQueries, FloatGridFarApart) { check_layout<openvdb::FloatTree>(far_apart, 3); }
+TEST(OpenVdbTreeQueries, FloatGridNearTheEndsOfInt32) { check_layout<openvdb::FloatTree>(int32_ends, 2); }
+
+// Every value type the adapter promises: the same walk, other leaves.
+TEST(OpenVdbTreeQueries, MaskGrid) { check_layout<openvdb::MaskTree>(near_origin, 1); }
+TEST(OpenVdbTreeQueries, BoolGrid) { check_layout<openvdb::BoolTree>(near_origin, 1); }
+TEST(OpenVdbTreeQueries, DoubleGrid) { check_layout<openvdb::DoubleTree>(near_origin, 1); }
+TEST(OpenVdbTreeQueries, Vec3fGrid) { check_layout<openvdb::Vec3STree>(near_origin, 1); }
+TEST(OpenVdbTreeQueries, PointIndexGrid) { check_layout<openvdb::tools::PointIndexTree>(near_origin, 1); }
+TEST(OpenVdbTreeQueries, PointDataGrid) { check_layout<openvdb::points::PointDataTree>(near_origin, 1); }
+
+// Other tree configurations: block sizes come from the tree's types.
+TEST(OpenVdbTreeQueries, Tree4With4_3_2) { check_layout<openvdb::tree::Tree4<float, 4, 3, 2>::Type>(near_origin, 2); }
+TEST(OpenVdbTreeQueries, Tree3With4_3) { check_layout<openvdb::tree::Tree3<float, 4, 3>::Type>(near_origin, 2); }
+TEST(OpenVdbTreeQueries, Tree5With4_3_2_2) { check_layout<openvdb::tree::Tree5<float, 4, 3, 2, 2>::Type>(near_origin, 1); }
+
+TEST(OpenVdbTreeView, BlockSizesComeFromTheTreeTypes) {
+  const openvdb::FloatTree standard;
+  const vdb::TreeView<openvdb::FloatTree> standard_view(standard);
+  EXPECT_EQ(standard_view.block_log2(0), 12u);
+  EXPECT_EQ(standard_view.block_log2(1), 7u);
+  EXPECT_EQ(standard_view.block_log2(2), 3u);
+  using Small = openvdb::tree::Tree4<float, 4, 3, 2>::Type;
+  const Small small;
+  const vdb::TreeView<Small> small_view(small);
+  EXPECT_EQ(small_view.block_log2(0), 9u);
+  EXPECT_EQ(small_view.block_log2(1), 5u);
+  EXPECT_EQ(small_view.block_log2(2), 2u);
+}
+
+// OpenVDB #1710: a semi-infinite ray (t1 = inf) over an empty grid ends at once with nothing;
+// over a tiled grid it gives the reference's answers for t1 = the largest finite T.
+TEST(OpenVdbTreeQueries, SemiInfiniteRays) {
+  const openvdb::FloatGrid empty;
+  const auto empty_view = vdb::view_of(empty);
+  const Ray<float> ray{{0.5f, -3.25f, 7}, {0.25f, 1, -0.5f}, 0, std::numeric_limits<float>::infinity()};
+  int visits = 0;
+  tree::for_each_node(empty_view, ray, Convention::cell, [&](const NodeVisit<float>&) {
+    ++visits;
+    return true;
+  });
+  EXPECT_EQ(visits, 0);
+  EXPECT_FALSE(tree::first_active(empty_view, ray, Convention::node).has_value());
+
+  openvdb::FloatTree tiled;
+  tiled.addTile(3, openvdb::Coord(0, 0, 0), 1.0f, true);         // a root tile, voxels 0 .. 4095
+  tiled.addTile(2, openvdb::Coord(-128, 0, 0), 1.0f, true);      // a 128^3 tile beside it
+  tiled.setValueOn(openvdb::Coord(-300, 5, 9), 1.0f);            // and one voxel further out
+  Tally tally;
+  for (Convention convention : {Convention::cell, Convention::node}) {
+    check_ray(tiled, Ray<float>{{-400.25f, 5.125f, 9.0625f}, {1, 0.0078125f, 0.00390625f}, 0, std::numeric_limits<float>::infinity()}, convention, tally);
+    check_ray(tiled, Ray<double>{{-400.25, 5.125, 9.0625}, {1, 0.0078125, 0.00390625}, -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()}, convention, tally);
+  }
+  EXPECT_GT(tally.active, 4096u);  // the root tile's voxels, expanded
+}
+
+}  // namespace
+}  // namespace celldda
