@@ -35,5 +35,11 @@ if(CELLDDA_BUILD_ORACLE AND CELLDDA_BUILD_TOOLS)
   add_subdirectory(gate)
 endif()
 
+# Zero heap allocations per ray in the tree queries (tree_allocation_test.cpp, a plain main).
+add_executable(celldda_tree_allocation_test tree_allocation_test.cpp)
+target_link_libraries(celldda_tree_allocation_test PRIVATE celldda::celldda celldda_project_options)
+target_include_directories(celldda_tree_allocation_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME allocation.tree_queries_zero_per_ray COMMAND celldda_tree_allocation_test)
+
 # Zero heap allocations per step, in every mode (bench/allocation_test.cpp).
 include(${PROJECT_SOURCE_DIR}/bench/allocation_test.cmake)

@@ -12,6 +12,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <openvdb/openvdb.h>
@@ -66,6 +67,7 @@ std::string ray_label(const Ray<T>& ray, Convention convention) {
 struct Tally {
   int rays = 0;
   std::uint64_t active = 0;
+  std::array<std::uint64_t, 32> tiles_by_level{};  // whole-tile entries met, by log2 edge
   int node_levels_compared = 0;
   int node_levels_too_long = 0;
 };
@@ -100,6 +102,48 @@ void check_ray(const TreeT& openvdb_tree, const Ray<T>& ray, Convention conventi
         << want[i].ijk[0] << " " << want[i].ijk[1] << " " << want[i].ijk[2] << " "
         << rounded<T>(want[i].t_enter) << " " << rounded<T>(want[i].t_exit);
 
+  // Tiles whole: the reference's consecutive voxels of one tile (a voxel whose value OpenVDB
+  // holds above the leaves, at depth k, is in a tile of level k) joined into one entry.
+  constexpr int tree_depth = vdb::TreeView<TreeT>::depth;
+  std::vector<ActiveEntry<T>> whole, want_whole;
+  tree::for_each_active(view, ray, convention, Tiles::whole, [&](const ActiveEntry<T>& e) {
+    whole.push_back(e);
+    return true;
+  });
+  bool last_in_tile = false;
+  for (const auto& e : want) {
+    const int value_depth = openvdb_tree.getValueDepth(openvdb::Coord(e.ijk[0], e.ijk[1], e.ijk[2]));
+    if (value_depth >= tree_depth) {
+      want_whole.push_back({e.ijk, rounded<T>(e.t_enter), rounded<T>(e.t_exit), 0});
+      last_in_tile = false;
+      continue;
+    }
+    const unsigned level = TreeReference<TreeT>::block_log2(value_depth);
+    Index3 origin{};
+    for (int a = 0; a < 3; ++a) origin[a] = static_cast<std::int32_t>(block_of(e.ijk[a], level) << level);
+    if (last_in_tile && want_whole.back().ijk == origin && want_whole.back().level == level) {
+      want_whole.back().t_exit = rounded<T>(e.t_exit);
+    } else {
+      want_whole.push_back({origin, rounded<T>(e.t_enter), rounded<T>(e.t_exit), level});
+    }
+    last_in_tile = true;
+  }
+  for (const auto& e : whole) tally.tiles_by_level[e.level] += e.level > 0;
+  ASSERT_EQ(whole.size(), want_whole.size()) << what << " whole";
+  for (std::size_t i = 0; i < whole.size(); ++i)
+    ASSERT_TRUE(whole[i].ijk == want_whole[i].ijk && whole[i].level == want_whole[i].level &&
+                whole[i].t_enter == want_whole[i].t_enter && whole[i].t_exit == want_whole[i].t_exit)
+        << what << " whole entry " << i;
+
+  // An early stop after the first entry reports it and nothing more.
+  int calls = 0;
+  const auto stopped = tree::for_each_active(view, ray, convention, Tiles::expanded, [&](const ActiveEntry<T>&) {
+    ++calls;
+    return false;
+  });
+  EXPECT_EQ(calls, want.empty() ? 0 : 1) << what;
+  EXPECT_EQ(stopped.stopped, !want.empty()) << what;
+
   const auto first = tree::first_active(view, ray, convention);
   ASSERT_EQ(first.has_value(), !want.empty()) << what;
   if (first) {
@@ -121,14 +165,14 @@ void check_ray(const TreeT& openvdb_tree, const Ray<T>& ray, Convention conventi
 
   constexpr int depth = vdb::TreeView<TreeT>::depth;
   std::array<std::vector<oracle::trees::ExactNode>, depth> want_nodes;
-  const bool whole = reference.nodes(want_nodes, node_cap);
+  const bool nodes_whole = reference.nodes(want_nodes, node_cap);
   std::array<std::vector<NodeVisit<T>>, depth> visits;
   tree::for_each_node(view, ray, convention, [&](const NodeVisit<T>& v) {
     for (int k = 0; k < depth; ++k)
       if (view.block_log2(k) == v.level) visits[k].push_back(v);
     return true;
   });
-  if (!whole) {
+  if (!nodes_whole) {
     ++tally.node_levels_too_long;
     return;
   }
@@ -160,7 +204,7 @@ void check_layout(const Layout& layout, int trees) {
   constexpr int depth = vdb::TreeView<TreeT>::depth;
   std::array<int, depth> tile_radius{};
   for (int k = 0; k < depth; ++k)
-    tile_radius[k] = 3 << TreeReference<TreeT>::block_log2(k);  // tiles within a few blocks
+    tile_radius[k] = 1 << TreeReference<TreeT>::block_log2(k);  // tiles within a block or two
   Tally tally;
   for (int t = 0; t < trees; ++t) {
     const auto recipe = testing::random_tree<depth>(random, 3, 150, 3, 2, tile_radius, [&](auto& r) {
@@ -183,6 +227,12 @@ void check_layout(const Layout& layout, int trees) {
   std::printf("%d rays, %llu active voxels, node levels compared %d (%d not: over %zu entries)\n",
               tally.rays, static_cast<unsigned long long>(tally.active), tally.node_levels_compared,
               tally.node_levels_too_long, node_cap);
+  std::printf("active tiles met:");
+  for (int k = 0; k < depth; ++k) {
+    const unsigned level = TreeReference<TreeT>::block_log2(k);
+    std::printf(" %llu of edge 2^%u", static_cast<unsigned long long>(tally.tiles_by_level[level]), level);
+  }
+  std::printf("\n");
   EXPECT_GT(tally.active, static_cast<std::uint64_t>(tally.rays));  // the rays meet the trees
   EXPECT_GT(tally.node_levels_compared, 0);
 }
@@ -199,17 +249,56 @@ TEST(OpenVdbTreeQueries, FloatGridFarApart) { check_layout<openvdb::FloatTree>(f
 TEST(OpenVdbTreeQueries, FloatGridNearTheEndsOfInt32) { check_layout<openvdb::FloatTree>(int32_ends, 2); }
 
 // Every value type the adapter promises: the same walk, other leaves.
-TEST(OpenVdbTreeQueries, MaskGrid) { check_layout<openvdb::MaskTree>(near_origin, 1); }
-TEST(OpenVdbTreeQueries, BoolGrid) { check_layout<openvdb::BoolTree>(near_origin, 1); }
-TEST(OpenVdbTreeQueries, DoubleGrid) { check_layout<openvdb::DoubleTree>(near_origin, 1); }
-TEST(OpenVdbTreeQueries, Vec3fGrid) { check_layout<openvdb::Vec3STree>(near_origin, 1); }
-TEST(OpenVdbTreeQueries, PointIndexGrid) { check_layout<openvdb::tools::PointIndexTree>(near_origin, 1); }
-TEST(OpenVdbTreeQueries, PointDataGrid) { check_layout<openvdb::points::PointDataTree>(near_origin, 1); }
+TEST(OpenVdbTreeQueries, MaskGrid) { check_layout<openvdb::MaskTree>(near_origin, 4); }
+TEST(OpenVdbTreeQueries, BoolGrid) { check_layout<openvdb::BoolTree>(near_origin, 4); }
+TEST(OpenVdbTreeQueries, DoubleGrid) { check_layout<openvdb::DoubleTree>(near_origin, 4); }
+TEST(OpenVdbTreeQueries, Vec3fGrid) { check_layout<openvdb::Vec3STree>(near_origin, 4); }
+TEST(OpenVdbTreeQueries, PointIndexGrid) { check_layout<openvdb::tools::PointIndexTree>(near_origin, 4); }
+TEST(OpenVdbTreeQueries, PointDataGrid) { check_layout<openvdb::points::PointDataTree>(near_origin, 4); }
 
 // Other tree configurations: block sizes come from the tree's types.
-TEST(OpenVdbTreeQueries, Tree4With4_3_2) { check_layout<openvdb::tree::Tree4<float, 4, 3, 2>::Type>(near_origin, 2); }
-TEST(OpenVdbTreeQueries, Tree3With4_3) { check_layout<openvdb::tree::Tree3<float, 4, 3>::Type>(near_origin, 2); }
-TEST(OpenVdbTreeQueries, Tree5With4_3_2_2) { check_layout<openvdb::tree::Tree5<float, 4, 3, 2, 2>::Type>(near_origin, 1); }
+TEST(OpenVdbTreeQueries, Tree4With4_3_2) { check_layout<openvdb::tree::Tree4<float, 4, 3, 2>::Type>(near_origin, 4); }
+TEST(OpenVdbTreeQueries, Tree3With4_3) { check_layout<openvdb::tree::Tree3<float, 4, 3>::Type>(near_origin, 4); }
+TEST(OpenVdbTreeQueries, Tree5With4_3_2_2) { check_layout<openvdb::tree::Tree5<float, 4, 3, 2, 2>::Type>(near_origin, 4); }
+
+// One view, many threads: each query keeps its state on its own stack, so concurrent queries
+// on one grid give what one thread gives.
+TEST(OpenVdbTreeQueries, ManyThreadsShareOneGrid) {
+  std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
+  std::mt19937_64 random(seed);
+  const auto recipe = testing::random_tree<3>(random, 3, 150, 3, 2, std::array<int, 3>{12000, 384, 24}, [](auto& r) {
+    std::uniform_int_distribution<int> offset(-300, 300);
+    return Index3{offset(r), offset(r), offset(r)};
+  });
+  const openvdb::FloatTree openvdb_tree = build<openvdb::FloatTree>(recipe);
+  const vdb::TreeView<openvdb::FloatTree> view(openvdb_tree);
+  std::vector<Ray<double>> rays;
+  for (int i = 0; i < 300; ++i) rays.push_back(testing::aimed_ray<double>(random, recipe, 3));
+  const auto trace_all = [&](std::vector<std::vector<ActiveEntry<double>>>& lists) {
+    lists.assign(rays.size(), {});
+    for (std::size_t i = 0; i < rays.size(); ++i)
+      tree::for_each_active(view, rays[i], Convention::cell, Tiles::expanded, [&](const ActiveEntry<double>& e) {
+        lists[i].push_back(e);
+        return true;
+      });
+  };
+  std::vector<std::vector<ActiveEntry<double>>> alone;
+  trace_all(alone);
+  std::size_t active = 0;
+  for (const auto& list : alone) active += list.size();
+  EXPECT_GT(active, rays.size());
+  std::array<std::vector<std::vector<ActiveEntry<double>>>, 4> together;
+  std::vector<std::thread> threads;
+  for (auto& lists : together) threads.emplace_back([&] { trace_all(lists); });
+  for (auto& thread : threads) thread.join();
+  for (const auto& lists : together)
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      ASSERT_EQ(lists[i].size(), alone[i].size()) << i;
+      for (std::size_t j = 0; j < lists[i].size(); ++j)
+        ASSERT_TRUE(lists[i][j].ijk == alone[i][j].ijk && lists[i][j].t_enter == alone[i][j].t_enter &&
+                    lists[i][j].t_exit == alone[i][j].t_exit);
+    }
+}
 
 TEST(OpenVdbTreeView, BlockSizesComeFromTheTreeTypes) {
   const openvdb::FloatTree standard;

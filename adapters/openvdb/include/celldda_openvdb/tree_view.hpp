@@ -9,6 +9,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 
 #include <openvdb/openvdb.h>
@@ -26,6 +27,8 @@ class TreeView {
   using RootT = typename TreeT::RootNodeType;
   // Leaf first, root last: NodeChain::Get<0> is the leaf, Get<RootT::LEVEL> the root.
   using NodeChain = typename RootT::NodeChainType;
+  static_assert(RootT::ChildNodeType::TOTAL <= max_level,
+                "the root's children must be blocks of at most 2^31 voxels (int32 coordinates)");
 
  public:
   /// Levels of blocks: the root's children (k = 0) down to the leaves (k = depth - 1).

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -50,7 +51,23 @@ class TreeReference {
  public:
   TreeReference(const TreeT& tree, const Line& line, double t0, double t1, Convention convention)
       : tree_(tree), line_(line), t0_(t0), t1_(t1), convention_(convention),
-        h_(convention == Convention::cell ? Rational(1, 2) : Rational(0)) {}
+        h_(convention == Convention::cell ? Rational(1, 2) : Rational(0)) {
+    // A box around the segment's points, for a quick "cannot meet" test before the exact clip:
+    // fma(t, d, o) is within 2^-53 (|o| + |t d|) of the exact point, so a margin of
+    // 2^-50 (|o| + |t d|) plus one voxel holds every exact point of the segment.
+    for (int a = 0; a < 3; ++a) {
+      const double o = line[a], d = line[3 + a];
+      double ends[2];
+      double margin = 1;
+      for (int i = 0; i < 2; ++i) {
+        const double t = i == 0 ? t0 : t1;
+        ends[i] = std::fma(t, d, o);
+        margin += (std::fabs(o) + std::fabs(t * d)) * 0x1p-50;
+      }
+      reach_lo_[a] = std::min(ends[0], ends[1]) - margin;
+      reach_hi_[a] = std::max(ends[0], ends[1]) + margin;
+    }
+  }
 
   /// Every active voxel the ray passes, in order, with its exact times.
   std::vector<ExactEntry> active_voxels() const {
@@ -145,6 +162,8 @@ class TreeReference {
   // beyond int32). Strictly between low and high the point is inside the box on every axis.
   std::vector<ExactEntry> trace_box(const ::openvdb::CoordBBox& box, unsigned level,
                                     std::size_t cap, bool* truncated = nullptr) const {
+    for (int a = 0; a < 3; ++a)
+      if (box.max()[a] + 1.0 < reach_lo_[a] || box.min()[a] - 1.0 > reach_hi_[a]) return {};
     Rational low = t0_, high = t1_;
     std::array<Rational, 3> lower, upper;
     for (int a = 0; a < 3; ++a) {
@@ -199,6 +218,8 @@ class TreeReference {
   Rational t1_;
   Convention convention_;
   Rational h_;
+  std::array<double, 3> reach_lo_{};  // the segment lies inside [reach_lo_, reach_hi_]
+  std::array<double, 3> reach_hi_{};
 };
 
 /// An exact time in the ray's precision (contract section 4).
