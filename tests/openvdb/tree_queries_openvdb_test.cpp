@@ -120,7 +120,7 @@ void check_ray(const TreeT& openvdb_tree, const Ray<T>& ray, Convention conventi
     }
     const unsigned level = TreeReference<TreeT>::block_log2(value_depth);
     Index3 origin{};
-    for (int a = 0; a < 3; ++a) origin[a] = static_cast<std::int32_t>(block_of(e.ijk[a], level) << level);
+    for (int a = 0; a < 3; ++a) origin[a] = static_cast<std::int32_t>(block_of(e.ijk[a], level) * (std::int64_t{1} << level));
     if (last_in_tile && want_whole.back().ijk == origin && want_whole.back().level == level) {
       want_whole.back().t_exit = rounded<T>(e.t_exit);
     } else {

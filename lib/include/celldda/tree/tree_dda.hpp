@@ -23,9 +23,11 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <type_traits>
 
 #include "celldda/exact/path_counts.hpp"
 #include "celldda/exact_dda.hpp"
