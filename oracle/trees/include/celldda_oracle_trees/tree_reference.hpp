@@ -108,7 +108,8 @@ class TreeReference {
 
   /// The blocks a walk examines at each level k (0: the root's children), each level's list in
   /// order: the flat list at that level's block size inside the root's bounds (k = 0) or inside
-  /// each child node of level k - 1. Empty and false when a level has more than `cap` entries.
+  /// each child node of level k - 1. False when some region's list was cut at `cap` entries
+  /// (the lists are then incomplete and compare nothing).
   bool nodes(std::array<std::vector<ExactNode>, depth>& levels, std::size_t cap) const {
     bool whole = true;
     for (auto& level : levels) level.clear();
