@@ -11,12 +11,14 @@ add_executable(celldda_tests
   fast_mode_subnormal_direction_test.cpp
   fast_worst_cases_test.cpp
   hand_worked_test.cpp
+  instant_test.cpp
   invariance_test.cpp
   product_exactness_test.cpp
   rejection_test.cpp
   rounded_quotient_test.cpp
   rounding_fallback_test.cpp
-  time_scaling_extremes_test.cpp)
+  time_scaling_extremes_test.cpp
+  tree_traversal_test.cpp)
 target_link_libraries(celldda_tests PRIVATE celldda::celldda celldda_project_options GTest::gtest_main)
 target_include_directories(celldda_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(celldda_tests PRIVATE
@@ -28,9 +30,16 @@ if(CELLDDA_BUILD_TOOLS)
 endif()
 add_subdirectory(package)
 add_subdirectory(peers)
+add_subdirectory(openvdb)
 if(CELLDDA_BUILD_ORACLE AND CELLDDA_BUILD_TOOLS)
   add_subdirectory(gate)
 endif()
+
+# Zero heap allocations per ray in the tree queries (tree_allocation_test.cpp, a plain main).
+add_executable(celldda_tree_allocation_test tree_allocation_test.cpp)
+target_link_libraries(celldda_tree_allocation_test PRIVATE celldda::celldda celldda_project_options)
+target_include_directories(celldda_tree_allocation_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME allocation.tree_queries_zero_per_ray COMMAND celldda_tree_allocation_test)
 
 # Zero heap allocations per step, in every mode (bench/allocation_test.cpp).
 include(${PROJECT_SOURCE_DIR}/bench/allocation_test.cmake)
