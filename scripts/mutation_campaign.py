@@ -60,6 +60,12 @@ STAGES = [
 ]
 FINAL_STAGE = "rest"
 
+# Tests that take at most QUICK_TEST_SECONDS unmutated run first in their stage, with a
+# timeout of QUICK_TEST_TIMEOUT: ten times their time, so that a mutant that makes one loop
+# (an exact search that no longer converges) costs half a minute, not the slow tests' limit.
+QUICK_TEST_SECONDS = 3
+QUICK_TEST_TIMEOUT = 30
+
 
 @dataclass
 class Mutant:
@@ -132,7 +138,7 @@ class Campaign:
         os.environ["GIT_CEILING_DIRECTORIES"] = self.work
         self.stage_tests = {}                                 # stage name -> [(number, name)]
         self.timeout = 0
-        self.durations = {}                                   # test name -> seconds
+        self.durations = {}                                   # test name -> unmutated seconds
         self.lock_wait = 0.0                                  # seconds spent waiting to build
         self.targets = set()                                  # the build folder's targets
 
@@ -213,11 +219,9 @@ class Campaign:
         if not any(self.stage_tests.values()):
             raise CampaignError("no default test matches --tests %s" % self.args.tests)
 
-    def run_stage(self, stage, timeout):
-        """Runs a stage's tests; returns the names of those that failed (timeouts included)."""
-        tests = self.stage_tests[stage]
-        if not tests:
-            return []
+    def run_tests(self, stage, tests, timeout):
+        """Runs some of a stage's tests under one per-test timeout (0: none); returns the names
+        of those that failed (timeouts included) and each test's seconds."""
         junit = os.path.join(self.work, "ctest-%s.xml" % stage)
         if os.path.exists(junit):
             os.remove(junit)
@@ -228,16 +232,29 @@ class Campaign:
         run(command, self.source, check=False)
         if not os.path.isfile(junit):
             raise CampaignError("ctest wrote no results for stage %s" % stage)
-        failed, seen = [], set()
+        failed, seconds = [], {}
         for case in ElementTree.parse(junit).getroot().iter("testcase"):
-            seen.add(case.get("name"))
+            seconds[case.get("name")] = float(case.get("time") or 0)
             if case.get("status") == "fail" or case.find("failure") is not None:
                 failed.append(case.get("name"))
-            self.durations[case.get("name")] = float(case.get("time") or 0)
-        missing = [name for _, name in tests if name not in seen]
+        missing = [name for _, name in tests if name not in seconds]
         if missing:
             raise CampaignError("ctest did not run %s" % ", ".join(missing))
-        return failed
+        return failed, seconds
+
+    def run_stage(self, stage):
+        """Runs a stage's tests against a mutant, the quick ones first (a hang among them is
+        found at their short timeout); returns the names of those that failed. The slow ones
+        do not run when a quick one failed."""
+        tests = self.stage_tests[stage]
+        quick = [t for t in tests if self.durations[t[1]] <= QUICK_TEST_SECONDS]
+        slow = [t for t in tests if self.durations[t[1]] > QUICK_TEST_SECONDS]
+        for group, timeout in ((quick, QUICK_TEST_TIMEOUT), (slow, self.timeout)):
+            if group:
+                failed, _ = self.run_tests(stage, group, timeout)
+                if failed:
+                    return failed
+        return []
 
     def stages(self):
         return [(stage.name, stage.targets) for stage in STAGES] + [(FINAL_STAGE, [])]
@@ -256,16 +273,22 @@ class Campaign:
         self.list_tests()
         started = time.monotonic()
         for stage, _ in self.stages():
-            failed = self.run_stage(stage, 0)
+            if not self.stage_tests[stage]:
+                continue
+            failed, seconds = self.run_tests(stage, self.stage_tests[stage], 0)
             if failed:
                 raise CampaignError("without any mutant these tests fail: " + ", ".join(failed))
+            self.durations.update(seconds)
         slowest = max(self.durations.values(), default=0)
         # A mutant that only slows a test down is not what the campaign looks for, one that loops
         # forever is (a kill). Other jobs on the machine can slow a test several times over, so
-        # the limit is ten times the slowest test here, and at least a minute.
+        # the limit for the slow tests is ten times the slowest test here, and at least a minute;
+        # the quick ones get QUICK_TEST_TIMEOUT.
         self.timeout = max(60, int(10 * slowest) + 1)
-        log("celldda mutants: %d tests pass unmutated in %.0f s (timeout per test %d s)" %
-            (sum(len(t) for t in self.stage_tests.values()), time.monotonic() - started,
+        quick = sum(seconds <= QUICK_TEST_SECONDS for seconds in self.durations.values())
+        log("celldda mutants: %d tests pass unmutated in %.0f s (timeout per test %d s for the %d "
+            "quick ones, %d s for the others)" %
+            (len(self.durations), time.monotonic() - started, QUICK_TEST_TIMEOUT, quick,
              self.timeout))
 
     def run_mutant(self, mutant):
@@ -285,7 +308,7 @@ class Campaign:
                     mutant.outcome = "error"
                     mutant.detail = "the mutant does not build (stage %s)" % stage
                     return
-                failed = self.run_stage(stage, self.timeout)
+                failed = self.run_stage(stage)
                 if failed:
                     mutant.outcome, mutant.detail, mutant.killers = "killed", stage, failed
                     return
