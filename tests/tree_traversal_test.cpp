@@ -225,6 +225,10 @@ struct Config {
   std::int64_t base;  // the clusters' centres are near (base, base, base)
 };
 
+// gtest prints a parameter without a printer as its bytes, the name's pointer among them: test
+// names (which ctest lists) would change from one build to the next.
+void PrintTo(const Config& config, std::ostream* out) { *out << config.name; }
+
 class TreeTraversal : public ::testing::TestWithParam<Config> {};
 
 TEST_P(TreeTraversal, EveryQueryIsTheFlatTraversalFiltered) {
