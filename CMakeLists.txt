@@ -25,6 +25,7 @@ include(cmake/CellddaWarnings.cmake)
 add_subdirectory(lib)
 # The tree adapters, each with its library: built when that library is found.
 add_subdirectory(adapters/openvdb)
+add_subdirectory(adapters/nanovdb)
 
 if(CELLDDA_BUILD_TESTS OR CELLDDA_BUILD_PROPS)
   enable_testing()

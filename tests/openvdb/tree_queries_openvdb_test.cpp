@@ -21,6 +21,7 @@
 
 #include "celldda_openvdb/tree_view.hpp"
 #include "celldda_oracle_trees/tree_reference.hpp"
+#include "support/openvdb_tree_from_recipe.hpp"
 #include "support/random_tree.hpp"
 #include "support/trace_list.hpp"
 
@@ -36,27 +37,6 @@ using tree::Tiles;
 
 constexpr std::uint64_t seed = 8202612;
 constexpr std::size_t node_cap = 20000;  // levels with more entries are not compared
-
-// Builds the recipe into a tree of type TreeT: voxels on, then tiles (OpenVDB level depth - k
-// holds level k's blocks as tiles; a tile replaces the nodes below it), every third tile
-// inactive. Voxels are switched on in their leaf's mask, which every leaf type allows (point
-// leaves refuse setValueOn); the values do not matter to the queries.
-template <class TreeT>
-TreeT build(const testing::TreeRecipe& recipe) {
-  using LeafT = typename TreeT::LeafNodeType;
-  constexpr int depth = static_cast<int>(TreeT::RootNodeType::LEVEL);
-  TreeT tree;
-  for (const Index3& v : recipe.voxels) {
-    const openvdb::Coord xyz(v[0], v[1], v[2]);
-    tree.touchLeaf(xyz)->getValueMask().setOn(LeafT::coordToOffset(xyz));
-  }
-  for (std::size_t i = 0; i < recipe.tiles.size(); ++i) {
-    const auto& [k, v] = recipe.tiles[i];
-    tree.addTile(static_cast<openvdb::Index>(depth - k), openvdb::Coord(v[0], v[1], v[2]),
-                 typename TreeT::ValueType(), i % 3 != 2);
-  }
-  return tree;
-}
 
 template <class T>
 std::string ray_label(const Ray<T>& ray, Convention convention) {
@@ -216,7 +196,7 @@ void check_layout(const Layout& layout, int trees) {
         c[a] = static_cast<std::int32_t>(std::clamp<std::int64_t>(std::int64_t{anchor[a]} + offset(r), INT32_MIN + 8, INT32_MAX - 8));
       return c;
     });
-    const TreeT openvdb_tree = build<TreeT>(recipe);
+    const TreeT openvdb_tree = testing::openvdb_tree_from<TreeT>(recipe);
     for (int i = 0; i < layout.rays; ++i)
       for (Convention convention : {Convention::cell, Convention::node}) {
         check_ray(openvdb_tree, testing::aimed_ray<double>(random, recipe, 3), convention, tally);
@@ -270,7 +250,7 @@ TEST(OpenVdbTreeQueries, ManyThreadsShareOneGrid) {
     std::uniform_int_distribution<int> offset(-300, 300);
     return Index3{offset(r), offset(r), offset(r)};
   });
-  const openvdb::FloatTree openvdb_tree = build<openvdb::FloatTree>(recipe);
+  const openvdb::FloatTree openvdb_tree = testing::openvdb_tree_from<openvdb::FloatTree>(recipe);
   const vdb::TreeView<openvdb::FloatTree> view(openvdb_tree);
   std::vector<Ray<double>> rays;
   for (int i = 0; i < 300; ++i) rays.push_back(testing::aimed_ray<double>(random, recipe, 3));

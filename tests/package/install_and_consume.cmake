@@ -21,3 +21,10 @@ if(CONSUMER_OPENVDB)
   run(${CMAKE_COMMAND} --build ${WORK}/consumer_openvdb)
   run(${WORK}/consumer_openvdb/consumer_openvdb)
 endif()
+# CONSUMER_NANOVDB (optional): the outside project that uses the `nanovdb` component.
+if(CONSUMER_NANOVDB)
+  run(${CMAKE_COMMAND} -S ${CONSUMER_NANOVDB} -B ${WORK}/consumer_nanovdb -G ${GENERATOR}
+      -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${WORK}/prefix)
+  run(${CMAKE_COMMAND} --build ${WORK}/consumer_nanovdb)
+  run(${WORK}/consumer_nanovdb/consumer_nanovdb)
+endif()

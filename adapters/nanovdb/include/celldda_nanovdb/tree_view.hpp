@@ -1,0 +1,141 @@
+// A NanoVDB tree as a celldda tree view (celldda/tree/tree_view.hpp): any build type a
+// nanovdb::NanoGrid<BuildT> takes (float, double, Vec3f, ValueMask, bool, Fp4 .. FpN, ...).
+// The block sizes come from the tree's own node types (each node's TOTAL), never a fixed 5-4-3.
+// Index-space rays only: the grid's map is not applied.
+//
+// Root tiles and internal-node tiles are read as the OpenVDB adapter reads them: an active tile
+// is a block of active voxels, an inactive tile or an absent child is nothing to visit. The
+// view reads the grid and never writes it, keeps no cache and holds no ReadAccessor: each
+// traversal's node pointers, in its own stack, are its accessor state, so one view serves any
+// number of threads at once.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+
+#include <nanovdb/NanoVDB.h>
+
+#include "celldda/ray.hpp"
+#include "celldda/tree/tree_queries.hpp"
+#include "celldda/tree/tree_view.hpp"
+
+namespace celldda::nano {
+
+namespace detail {
+
+// The node type K levels below Node (Node itself for K = 0).
+template <class Node, int K>
+struct Below {
+  using type = typename Below<typename Node::ChildNodeType, K - 1>::type;
+};
+template <class Node>
+struct Below<Node, 0> {
+  using type = Node;
+};
+
+}  // namespace detail
+
+/// The tree view of a NanoVDB tree of type TreeT (nanovdb::NanoTree<BuildT>). The tree must
+/// outlive the view and must not change while queries run.
+template <class TreeT>
+class TreeView {
+  using RootT = typename TreeT::RootType;
+  template <int K>
+  using BlockT = typename detail::Below<typename RootT::ChildNodeType, K>::type;  // level k's nodes
+  static_assert(RootT::ChildNodeType::TOTAL <= max_level,
+                "the root's children must be blocks of at most 2^31 voxels (int32 coordinates)");
+
+ public:
+  /// Levels of blocks: the root's children (k = 0) down to the leaves (k = depth - 1).
+  static constexpr int depth = static_cast<int>(RootT::LEVEL);
+  /// A node of the tree: the root, an internal node or a leaf, by level.
+  using Handle = const void*;
+
+  explicit TreeView(const TreeT& tree) : root_(tree.root()) {
+    fill_log2<0>();
+    const std::int64_t edge = std::int64_t{1} << log2_[0];
+    // The root's table, children and tiles alike; its iterators' getOrigin() returns nothing
+    // in NanoVDB 32.4, so the tiles are read from the table itself.
+    const auto* data = root_.data();
+    for (std::uint32_t n = 0; n < root_.tileCount(); ++n) {
+      const auto* tile = data->tile(n);
+      if (!tile->isChild() && !tile->isActive()) continue;
+      const ::nanovdb::Coord origin = tile->origin();
+      for (int a = 0; a < 3; ++a) {
+        const std::int32_t top = static_cast<std::int32_t>(origin[a] + (edge - 1));
+        lo_[a] = has_bounds_ ? std::min(lo_[a], origin[a]) : origin[a];
+        hi_[a] = has_bounds_ ? std::max(hi_[a], top) : top;
+      }
+      has_bounds_ = true;
+    }
+  }
+
+  unsigned block_log2(int k) const { return log2_[k]; }
+  Handle root() const { return &root_; }
+
+  bool bounds(Index3& lo, Index3& hi) const {
+    lo = lo_;
+    hi = hi_;
+    return has_bounds_;
+  }
+
+  tree::NodeState probe(int k, Handle parent, const Index3& origin, Handle& child) const {
+    return probe_from<0>(k, parent, ::nanovdb::Coord(origin[0], origin[1], origin[2]), child);
+  }
+
+ private:
+  template <int K>
+  void fill_log2() {
+    if constexpr (K < depth) {
+      log2_[K] = BlockT<K>::TOTAL;
+      fill_log2<K + 1>();
+    }
+  }
+
+  template <int K>
+  tree::NodeState probe_from(int k, Handle parent, const ::nanovdb::Coord& ijk, Handle& child) const {
+    if constexpr (K < depth) {
+      if (k != K) return probe_from<K + 1>(k, parent, ijk, child);
+    }
+    return probe_at<K>(parent, ijk, child);
+  }
+
+  template <int K>
+  tree::NodeState probe_at(Handle parent, const ::nanovdb::Coord& ijk, Handle& child) const {
+    if constexpr (K == depth) {  // a voxel of a leaf
+      return static_cast<const BlockT<depth - 1>*>(parent)->isActive(ijk) ? tree::NodeState::active
+                                                                           : tree::NodeState::inactive;
+    } else if constexpr (K == 0) {  // a block of the root's table
+      const auto* tile = root_.probeTile(ijk);
+      if (tile == nullptr) return tree::NodeState::inactive;
+      if (tile->isChild()) {
+        child = root_.data()->getChild(tile);
+        return tree::NodeState::child;
+      }
+      return tile->isActive() ? tree::NodeState::active : tree::NodeState::inactive;
+    } else {  // a block of an internal node: its child and value masks say which
+      const auto* node = static_cast<const BlockT<K - 1>*>(parent);
+      const std::uint32_t n = BlockT<K - 1>::CoordToOffset(ijk);
+      if (node->childMask().isOn(n)) {
+        child = node->data()->getChild(n);
+        return tree::NodeState::child;
+      }
+      return node->valueMask().isOn(n) ? tree::NodeState::active : tree::NodeState::inactive;
+    }
+  }
+
+  const RootT& root_;
+  std::array<unsigned, depth> log2_{};
+  Index3 lo_{};
+  Index3 hi_{};
+  bool has_bounds_ = false;
+};
+
+/// The view of a grid's tree (the grid must outlive it).
+template <class TreeT>
+TreeView<TreeT> view_of(const ::nanovdb::Grid<TreeT>& grid) {
+  return TreeView<TreeT>(grid.tree());
+}
+
+}  // namespace celldda::nano

@@ -1,0 +1,11 @@
+# The same grids through the NanoVDB adapter and the OpenVDB adapter (the NanoVDB grid made
+# with nanovdb::openToNanoVDB): every query identical, and the NanoVDB answers against the
+# oracle's tree reference. Built when both adapters and the oracle are.
+if(NOT TARGET celldda_nanovdb OR NOT TARGET celldda_openvdb OR NOT TARGET celldda_oracle_trees)
+  return()
+endif()
+add_executable(celldda_nanovdb_tests same_answers_nanovdb_test.cpp)
+target_link_libraries(celldda_nanovdb_tests PRIVATE
+  celldda::nanovdb celldda::openvdb celldda_oracle_trees celldda_project_options GTest::gtest_main)
+target_include_directories(celldda_nanovdb_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+gtest_discover_tests(celldda_nanovdb_tests TEST_PREFIX "nanovdb." DISCOVERY_MODE PRE_TEST)
