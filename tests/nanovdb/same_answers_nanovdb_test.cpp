@@ -4,9 +4,9 @@
 // conventions and both precisions, and every query (active voxels with their times, whole
 // tiles, the first active voxel, the spans, the nodes visited) required identical, bit for
 // bit, through celldda::nanovdb and celldda::openvdb; for FloatGrid, DoubleGrid, BoolGrid,
-// MaskGrid and Vec3fGrid. The NanoVDB answers are also checked against the oracle's tree
-// reference on some rays, and semi-infinite rays over empty and tiled NanoVDB grids end at
-// once (OpenVDB #1710).
+// MaskGrid and Vec3fGrid, and FloatGrid quantized to NanoVDB's Fp16. The NanoVDB answers are
+// also checked against the oracle's tree reference on some rays, and semi-infinite rays over
+// empty and tiled NanoVDB grids end at once (OpenVDB #1710).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -42,22 +42,21 @@ using tree::Tiles;
 
 constexpr std::uint64_t seed = 8202613;
 
-// The NanoVDB tree that openToNanoVDB makes from an OpenVDB tree of type OpenTreeT.
+// The NanoVDB build type openToNanoVDB makes from an OpenVDB tree of type OpenTreeT by default.
 template <class OpenTreeT>
-using NanoTreeOf = nanovdb::NanoTree<typename nanovdb::OpenToNanoType<typename OpenTreeT::BuildType>::Type>;
+using NanoBuildOf = typename nanovdb::OpenToNanoType<typename OpenTreeT::BuildType>::Type;
 
-// A NanoVDB copy of an OpenVDB tree, and the handle that owns its memory.
-template <class OpenTreeT>
+// A NanoVDB copy of an OpenVDB tree with build type BuildT, and the handle that owns its memory.
+template <class BuildT>
 struct NanoCopy {
   nanovdb::GridHandle<nanovdb::HostBuffer> handle;
-  const NanoTreeOf<OpenTreeT>* tree = nullptr;
+  const nanovdb::NanoTree<BuildT>* tree = nullptr;
 };
 
-template <class OpenTreeT>
-NanoCopy<OpenTreeT> nano_copy(const OpenTreeT& tree) {
-  using BuildT = typename nanovdb::OpenToNanoType<typename OpenTreeT::BuildType>::Type;
+template <class BuildT, class OpenTreeT>
+NanoCopy<BuildT> nano_copy(const OpenTreeT& tree) {
   const openvdb::Grid<OpenTreeT> grid(std::make_shared<OpenTreeT>(tree));  // a copy: Grid shares its tree
-  NanoCopy<OpenTreeT> copy{nanovdb::openToNanoVDB(grid), nullptr};
+  NanoCopy<BuildT> copy{nanovdb::openToNanoVDB<nanovdb::HostBuffer, OpenTreeT, BuildT>(grid), nullptr};
   const auto* nano_grid = copy.handle.template grid<BuildT>();
   if (nano_grid != nullptr) copy.tree = &nano_grid->tree();
   return copy;
@@ -178,11 +177,11 @@ void expect_reference(const OpenTreeT& openvdb_tree, const Answers<T>& nano, con
         << what << ": reference span " << i;
 }
 
-template <class OpenTreeT, class T>
-void check_ray(const OpenTreeT& openvdb_tree, const NanoTreeOf<OpenTreeT>& nano_tree, const Ray<T>& ray,
+template <class OpenTreeT, class NanoTreeT, class T>
+void check_ray(const OpenTreeT& openvdb_tree, const NanoTreeT& nano_tree, const Ray<T>& ray,
                Convention convention, bool against_reference, Tally& tally) {
   const std::string what = ray_label(ray, convention);
-  const nano::TreeView<NanoTreeOf<OpenTreeT>> nano_view(nano_tree);
+  const nano::TreeView<NanoTreeT> nano_view(nano_tree);
   const vdb::TreeView<OpenTreeT> open_view(openvdb_tree);
   const Answers<T> nano = answers_of(nano_view, ray, convention);
   const Answers<T> open = answers_of(open_view, ray, convention);
@@ -202,11 +201,11 @@ struct Layout {
   int rays;  // per tree, convention and precision
 };
 
-template <class OpenTreeT>
+template <class OpenTreeT, class NanoBuildT = NanoBuildOf<OpenTreeT>>
 void check_layout(const Layout& layout, int trees) {
   std::printf("seed %llu, layout %s\n", static_cast<unsigned long long>(seed), layout.name);
   std::mt19937_64 random(seed);
-  constexpr int depth = nano::TreeView<NanoTreeOf<OpenTreeT>>::depth;
+  constexpr int depth = nano::TreeView<nanovdb::NanoTree<NanoBuildT>>::depth;
   static_assert(depth == vdb::TreeView<OpenTreeT>::depth, "NanoVDB keeps the tree's depth");
   std::array<int, depth> tile_radius{};
   for (int k = 0; k < depth; ++k) tile_radius[k] = 1 << TreeReference<OpenTreeT>::block_log2(k);
@@ -222,7 +221,7 @@ void check_layout(const Layout& layout, int trees) {
       return c;
     });
     const OpenTreeT openvdb_tree = testing::openvdb_tree_from<OpenTreeT>(recipe);
-    const auto copy = nano_copy(openvdb_tree);
+    const auto copy = nano_copy<NanoBuildT>(openvdb_tree);
     ASSERT_NE(copy.tree, nullptr) << "openToNanoVDB gave no grid of the expected type";
     for (int i = 0; i < layout.rays; ++i)
       for (Convention convention : {Convention::cell, Convention::node}) {
@@ -253,9 +252,11 @@ TEST(NanoVdbSameAnswers, DoubleGrid) { check_layout<openvdb::DoubleTree>(near_or
 TEST(NanoVdbSameAnswers, BoolGrid) { check_layout<openvdb::BoolTree>(near_origin, 2); }
 TEST(NanoVdbSameAnswers, MaskGrid) { check_layout<openvdb::MaskTree>(near_origin, 2); }
 TEST(NanoVdbSameAnswers, Vec3fGrid) { check_layout<openvdb::Vec3STree>(near_origin, 2); }
+// A quantized NanoVDB build type: other leaves, the same topology.
+TEST(NanoVdbSameAnswers, FloatGridAsFp16) { check_layout<openvdb::FloatTree, nanovdb::Fp16>(near_origin, 2); }
 
 TEST(NanoVdbTreeView, BlockSizesComeFromTheTreeTypes) {
-  const auto copy = nano_copy(openvdb::FloatTree());
+  const auto copy = nano_copy<float>(openvdb::FloatTree());
   ASSERT_NE(copy.tree, nullptr);
   const nano::TreeView<nanovdb::NanoTree<float>> view(*copy.tree);
   using Upper = nanovdb::NanoUpper<float>;
@@ -276,7 +277,7 @@ TEST(NanoVdbTreeView, ManyThreadsShareOneGrid) {
     std::uniform_int_distribution<int> offset(-300, 300);
     return Index3{offset(r), offset(r), offset(r)};
   });
-  const auto copy = nano_copy(testing::openvdb_tree_from<openvdb::FloatTree>(recipe));
+  const auto copy = nano_copy<float>(testing::openvdb_tree_from<openvdb::FloatTree>(recipe));
   ASSERT_NE(copy.tree, nullptr);
   const nano::TreeView<nanovdb::NanoTree<float>> view(*copy.tree);
   std::vector<Ray<double>> rays;
@@ -306,7 +307,7 @@ TEST(NanoVdbTreeView, ManyThreadsShareOneGrid) {
 // with nothing; over a tiled grid (a root tile, an internal-node tile, one voxel) it gives
 // the OpenVDB adapter's answers and the reference's for t1 = the largest finite T.
 TEST(NanoVdbSameAnswers, SemiInfiniteRays) {
-  const auto empty = nano_copy(openvdb::FloatTree());
+  const auto empty = nano_copy<float>(openvdb::FloatTree());
   ASSERT_NE(empty.tree, nullptr);
   const nano::TreeView<nanovdb::NanoTree<float>> empty_view(*empty.tree);
   Index3 lo{}, hi{};
@@ -325,7 +326,7 @@ TEST(NanoVdbSameAnswers, SemiInfiniteRays) {
   tiled.addTile(3, openvdb::Coord(0, 0, 0), 1.0f, true);     // a root tile, voxels 0 .. 4095
   tiled.addTile(2, openvdb::Coord(-128, 0, 0), 1.0f, true);  // a 128^3 tile beside it
   tiled.setValueOn(openvdb::Coord(-300, 5, 9), 1.0f);        // and one voxel further out
-  const auto copy = nano_copy(tiled);
+  const auto copy = nano_copy<float>(tiled);
   ASSERT_NE(copy.tree, nullptr);
   Tally tally;
   for (Convention convention : {Convention::cell, Convention::node}) {
