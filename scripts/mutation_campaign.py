@@ -8,11 +8,11 @@ patches one at a time to that copy, builds and runs the default tests (those of
 
 A mutant is killed when a test fails (a timeout counts: a hang is observable). To be fast, a
 mutant's tests run in stages, cheapest build first, and a mutant's run stops after the stage
-that killed it; the report names every test of that stage that failed. A mutant that survives
-all stages ran every default test. Exit status: 0 when every mutant was killed or is marked
-equivalent with a reason, 1 when any other survived, 2 for an error (bad arguments, a patch
-that does not apply or does not build, an unmarked-equivalent mutant that is killed, or a
-baseline that fails without any mutant).
+that killed it, that stage after its first failing test; the report names the tests that
+failed. A mutant that survives all stages ran every default test. Exit status: 0 when every
+mutant was killed or is marked equivalent with a reason, 1 when any other survived, 2 for an
+error (bad arguments, a patch that does not apply or does not build, an unmarked-equivalent
+mutant that is killed, or a baseline that fails without any mutant).
 """
 
 import argparse
@@ -219,9 +219,11 @@ class Campaign:
         if not any(self.stage_tests.values()):
             raise CampaignError("no default test matches --tests %s" % self.args.tests)
 
-    def run_tests(self, stage, tests, timeout):
+    def run_tests(self, stage, tests, timeout, stop_on_failure=False):
         """Runs some of a stage's tests under one per-test timeout (0: none); returns the names
-        of those that failed (timeouts included) and each test's seconds."""
+        of those that failed (timeouts included) and each test's seconds. With stop_on_failure
+        no test starts after one failed (a mutant is killed by one; the rest would only cost
+        time, a timeout each when the mutant makes them loop)."""
         junit = os.path.join(self.work, "ctest-%s.xml" % stage)
         if os.path.exists(junit):
             os.remove(junit)
@@ -229,6 +231,8 @@ class Campaign:
                    "--output-junit", junit, "-I", "0,0,0," + ",".join(str(n) for n, _ in tests)]
         if timeout:
             command += ["--timeout", str(timeout)]
+        if stop_on_failure:
+            command.append("--stop-on-failure")
         run(command, self.source, check=False)
         if not os.path.isfile(junit):
             raise CampaignError("ctest wrote no results for stage %s" % stage)
@@ -238,20 +242,20 @@ class Campaign:
             if case.get("status") == "fail" or case.find("failure") is not None:
                 failed.append(case.get("name"))
         missing = [name for _, name in tests if name not in seconds]
-        if missing:
+        if missing and not failed:
             raise CampaignError("ctest did not run %s" % ", ".join(missing))
         return failed, seconds
 
     def run_stage(self, stage):
         """Runs a stage's tests against a mutant, the quick ones first (a hang among them is
-        found at their short timeout); returns the names of those that failed. The slow ones
-        do not run when a quick one failed."""
+        found at their short timeout), until one fails; returns the names of those that failed
+        (the first, and any that were running beside it)."""
         tests = self.stage_tests[stage]
         quick = [t for t in tests if self.durations[t[1]] <= QUICK_TEST_SECONDS]
         slow = [t for t in tests if self.durations[t[1]] > QUICK_TEST_SECONDS]
         for group, timeout in ((quick, QUICK_TEST_TIMEOUT), (slow, self.timeout)):
             if group:
-                failed, _ = self.run_tests(stage, group, timeout)
+                failed, _ = self.run_tests(stage, group, timeout, stop_on_failure=True)
                 if failed:
                     return failed
         return []
