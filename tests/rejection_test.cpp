@@ -91,6 +91,19 @@ TYPED_TEST(Rejection, IndexOutsideInt32AtEitherEnd) {
   expect_valid(make<T>(std::nextafter(two31, T(0)), 0, 0, -1, 0, 0, 0, 1), node0);
 }
 
+TYPED_TEST(Rejection, EndOneVoxelPastEitherInt32End) {
+  using T = TypeParam;
+  // From node 2^31 - 128 (a float too) the ray reaches x = 2^31, voxel 2^31, exactly at t1 = 128:
+  // one voxel past the top is already out; stopping short at t1 = 64 is valid.
+  const T below_top = T(2147483648.0 - 128.0);
+  expect_rejected(make<T>(below_top, 0, 0, 1, 0, 0, 0, 128), node0, RayError::index_out_of_range);
+  expect_valid(make<T>(below_top, 0, 0, 1, 0, 0, 0, 64), node0);
+  // Downwards from -2^31 the first step below is voxel -2^31 - 1.
+  const T bottom = T(-2147483648.0);
+  expect_rejected(make<T>(0, bottom, 0, 0, -1, 0, 0, 1), node0, RayError::index_out_of_range);
+  expect_valid(make<T>(0, bottom, 0, 0, 1, 0, 0, 1), node0);
+}
+
 TEST(RejectionDouble, CellIndexBoundsAreExact) {
   // Cell 2^31 - 1 spans [2^31 - 3/2, 2^31 - 1/2): its upper end is the first point out.
   expect_valid(make<double>(2147483647.25, 0, 0, 1, 0, 0, 0, 0), cell0);

@@ -38,6 +38,16 @@ foreach(mode exact seed fast)
       MATCH "^ray 0 1000\n0 0 0 0x0p\\+0 0x1p-1\n.*\n999 0 0 0x1.f34p\\+9 0x1.f38p\\+9\n$")
   endforeach()
 endforeach()
+# Ray 0 starts at (0.5, 0.5, 0.5), the lower corner of cell (1, 1, 1), and reaches x = 1.5 at
+# t = 1 = t1: cell 1 entered at t0 = -0, printed +0, then cell 2's zero-length entry at t1.
+# Ray 1 is unreadable; exit status 1 for it.
+tool_test(number_syntax 1 ARGS trace ${here}/number_syntax_input.txt
+  MATCH "^ray 0 2\n1 1 1 0x0p\\+0 0x1p\\+0\n2 1 1 0x1p\\+0 0x1p\\+0\nerror 1 unreadable line\n$")
+# The float origin is 1 + 2^-23 (float_decimal_input.txt says why): it leaves cell 1 at x = 1.5,
+# at t = 1/2 - 2^-23 = 0x1.fffff8p-2, a float. Read through double, the origin would be 1 and
+# that exit 1/2.
+tool_test(float_reads_decimals_once 0 ARGS trace --precision float ${here}/float_decimal_input.txt
+  MATCH "^ray 0 2\n1 1 1 0x0p\\+0 0x1.fffff8p-2\n2 1 1 0x1.fffff8p-2 0x1p\\+0\n$")
 tool_test(level_and_mode_options 0 ARGS trace --level 3 --mode fast --precision float ${here}/long_ray.txt
   MATCH "^ray 0 125\n0 0 0 0x0p\\+0 0x1.ep\\+2\n")
 tool_test(seed_mode 0 ARGS trace --mode seed ${contract}/rays.txt MATCH "ray 11 ")
