@@ -1,5 +1,6 @@
 # The fuzz targets (issue #4): one entry point LLVMFuzzerTestOneInput per fuzz_<what>.cc, all
-# decoding bytes with ray_decoder.hpp. Three builds of the same sources:
+# decoding bytes with ray_decoder.hpp (the tree target with tree_decoder.hpp, built on it).
+# Three builds of the same sources:
 #  - libFuzzer: CELLDDA_BUILD_FUZZ=ON with clang (preset "fuzz"), with AddressSanitizer and
 #    UndefinedBehaviorSanitizer;
 #  - another engine: CELLDDA_FUZZ_ENGINE holds its link flags (OSS-Fuzz and ClusterFuzzLite
@@ -46,6 +47,9 @@ endfunction()
 
 celldda_fuzz_target(fuzz_trace_vs_oracle LINK celldda_oracle)
 celldda_fuzz_target(fuzz_trace_robust LINK celldda_oracle)
+# The tree target's tree and brute force are the tests' own (tests/support/set_tree*.hpp).
+celldda_fuzz_target(fuzz_tree_vs_oracle LINK celldda_oracle)
+target_include_directories(fuzz_tree_vs_oracle PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 # The text target also reads the hard cases and the contract's inputs and outputs as text.
 celldda_fuzz_target(fuzz_trace_text LINK celldda::celldda
   INPUTS ${PROJECT_SOURCE_DIR}/oracle/cases ${PROJECT_SOURCE_DIR}/tests/data/contract)

@@ -3,7 +3,8 @@
 
 The binary targets get the contract's example rays (tests/data/contract/rays.txt) and the
 oracle's hard cases (oracle/cases/*.txt) in the layout of ray_decoder.hpp, plus invalid rays
-for fuzz_trace_robust; fuzz_trace_text gets text: ray lines in every syntax and garbage.
+for fuzz_trace_robust; fuzz_tree_vs_oracle gets small trees and rays in the layout of
+tree_decoder.hpp; fuzz_trace_text gets text: ray lines in every syntax and garbage.
 Run it again after changing the layout; run_campaign.sh --merge adds the fuzzers' findings.
     fuzz/make_seed_corpus.py
 """
@@ -86,6 +87,62 @@ def binary_corpora():
     write("fuzz_trace_robust", "float-overflowing-direction", case_bytes([0, 0, 0, 3e38, 3e38, 0, 0, 1], precision="float"))
 
 
+def tree_case_bytes(sizes, where, convention, precision, rays, custom_sizes=0):
+    """A tree in tree_decoder.hpp's layout: block sizes choice `sizes` (3: from
+    `custom_sizes`), anchor and scale byte `where`, two clusters (one at the anchor, one
+    (40, -30, 20) scale steps away), six voxels, a tile attempt at every level, and `rays`:
+    (kind, origin cluster, origin values, direction cluster, direction values, t0, t1),
+    a cluster None for absolute values, t0 None for -inf, t1 None for +inf."""
+    flags = (convention == "node") | (precision == "float") << 1 | sizes << 2
+    out = bytes([flags, custom_sizes, where, 1, 5, 3, len(rays) - 1])
+    out += struct.pack("<9b", 0, 0, 0, 40, -30, 20, 0, 0, 0)  # the third centre is unused
+    for cluster, offset in ((0, (0, 0, 0)), (0, (1, 0, 0)), (0, (-1, 2, -3)), (0, (5, 5, 5)),
+                            (1, (0, 0, 0)), (1, (-2, 1, 0))):
+        out += bytes([cluster]) + struct.pack("<3b", *offset)
+    for level, cluster, offset in ((0, 1, (40, 0, 0)), (1, 0, (-20, 0, 0)), (2, 0, (0, -12, 0))):
+        out += bytes([level + 3 * cluster]) + struct.pack("<3b", *offset)
+    for origin_cluster, origin, direction_cluster, direction, t0, t1 in rays:
+        kind = (origin_cluster is not None) | (direction_cluster is not None) << 1 | \
+            (t0 is None) << 2 | (t1 is None) << 3
+        out += bytes([kind])
+        for cluster, values in ((origin_cluster, origin), (direction_cluster, direction)):
+            if cluster is not None:
+                out += bytes([cluster])
+            out += b"".join(value_bytes(x, precision) for x in values)
+        out += b"".join(value_bytes(t, precision) for t in (t0, t1) if t is not None)
+    return out
+
+
+def tree_corpus():
+    """Every block-size choice at every anchor, both conventions and precisions in turn, with
+    an aimed ray between the clusters, an axis-parallel semi-infinite ray, a diagonal through
+    lattice corners (ties), a ray that misses; and invalid rays."""
+    rays = [
+        (0, (0.5, -0.5, 0), 1, (1, 2, 3), 0, 1),
+        (0, (-100.5, 0, 2), None, (1, 0, -0.0), None, None),
+        (0, (-3, -3, -3), 0, (3, 3, 3), 0, 1),
+        (0, (100, 100, 100), None, (1, 1, 1), 0, None),
+    ]
+    for sizes in range(4):
+        for anchor, anchor_name in enumerate(("origin", "negative", "int32-top", "int32-bottom")):
+            n = 4 * sizes + anchor
+            convention = ("cell", "node")[(anchor + sizes) % 2]
+            precision = ("double", "float")[(anchor // 2 + sizes) % 2]
+            where = anchor + 4 * (n % 11)  # the clusters' scale: 2^(top + n % 11 - 7)
+            write("fuzz_tree_vs_oracle", f"sizes{sizes}-{anchor_name}-{convention}-{precision}",
+                  tree_case_bytes(sizes, where, convention, precision, rays, custom_sizes=n * 7))
+    nan = float("nan")
+    invalid = [
+        (None, (nan, 0, 0), None, (1, 0, 0), 0, 1),
+        (0, (0.5, 0.5, 0.5), None, (0.0, -0.0, 0.0), 0, 1),
+        (0, (0.5, 0.5, 0.5), None, (1, 1, 1), 1, 0),
+        (0, (0.5, 0.5, 0.5), None, (1, 1, 1), nan, None),
+    ]
+    for precision in ("double", "float"):
+        write("fuzz_tree_vs_oracle", f"invalid-rays-{precision}",
+              tree_case_bytes(1, 0, "cell", precision, invalid))
+
+
 def text_corpus():
     lines = {
         "contract-rays": (ROOT / "tests" / "data" / "contract" / "rays.txt").read_text(),
@@ -116,4 +173,5 @@ def text_corpus():
 
 if __name__ == "__main__":
     binary_corpora()
+    tree_corpus()
     text_corpus()

@@ -30,7 +30,7 @@ while [ $# -gt 0 ]; do
   esac
   shift
 done
-[ ${#targets[@]} -gt 0 ] || targets=(fuzz_trace_vs_oracle fuzz_trace_robust fuzz_trace_text)
+[ ${#targets[@]} -gt 0 ] || targets=(fuzz_trace_vs_oracle fuzz_trace_robust fuzz_tree_vs_oracle fuzz_trace_text)
 
 if [ "$build" = 1 ]; then
   cmake --preset fuzz >/dev/null

@@ -14,6 +14,7 @@ add_executable(celldda_props
   exact_checks.cpp
   generators.cpp
   oracle_list.cpp
+  tree_generators.cpp
   approximate_modes_prop.cpp
   block_level_prop.cpp
   contiguity_prop.cpp
@@ -24,8 +25,9 @@ add_executable(celldda_props
   product_range_ties_prop.cpp
   range_ends_prop.cpp
   translation_prop.cpp
+  tree_vs_oracle_prop.cpp
   zero_length_prop.cpp)
-# tests/ for the shared test helpers (support/trace_list.hpp).
+# tests/ for the shared test helpers (support/trace_list.hpp, support/set_tree.hpp, ...).
 target_include_directories(celldda_props PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(celldda_props PRIVATE
   celldda_oracle rapidcheck_gtest GTest::gtest celldda_project_options)

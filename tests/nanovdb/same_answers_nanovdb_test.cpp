@@ -19,7 +19,6 @@
 #include <optional>
 #include <random>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <nanovdb/util/OpenToNanoVDB.h>
@@ -30,7 +29,9 @@
 #include "celldda_oracle_trees/tree_reference.hpp"
 #include "support/openvdb_tree_from_recipe.hpp"
 #include "support/random_tree.hpp"
+#include "support/threaded_queries.hpp"
 #include "support/trace_list.hpp"
+#include "support/tree_layouts.hpp"
 
 namespace celldda {
 namespace {
@@ -131,12 +132,6 @@ bool same(const std::vector<E>& a, const std::vector<E>& b) {
   return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const E& x, const E& y) { return same(x, y); });
 }
 
-template <class T>
-std::string ray_label(const Ray<T>& ray, Convention convention) {
-  return std::string(convention == Convention::cell ? "cell " : "node ") +
-         (sizeof(T) == 4 ? "float " : "double ") + testing::ray_text(ray);
-}
-
 struct Tally {
   int rays = 0;
   std::uint64_t active = 0;
@@ -187,7 +182,7 @@ void expect_reference(const OpenTreeT& openvdb_tree, const Answers<T>& nano, con
 template <class OpenTreeT, class NanoTreeT, class T>
 void check_ray(const OpenTreeT& openvdb_tree, const NanoTreeT& nano_tree, const Ray<T>& ray,
                Convention convention, bool against_reference, Tally& tally) {
-  const std::string what = ray_label(ray, convention);
+  const std::string what = testing::ray_label(ray, convention);
   const nano::TreeView<NanoTreeT> nano_view(nano_tree);
   const vdb::TreeView<OpenTreeT> open_view(openvdb_tree);
   const Answers<T> nano = answers_of(nano_view, ray, convention);
@@ -202,15 +197,13 @@ void check_ray(const OpenTreeT& openvdb_tree, const NanoTreeT& nano_tree, const 
 }
 
 struct Layout {
-  const char* name;
-  std::vector<Index3> anchors;  // cluster centres are drawn near these
-  int anchor_spread;
+  const testing::TreeLayout& place;
   int rays;  // per tree, convention and precision
 };
 
 template <class OpenTreeT, class NanoBuildT = NanoBuildOf<OpenTreeT>>
 void check_layout(const Layout& layout, int trees) {
-  std::printf("seed %llu, layout %s\n", static_cast<unsigned long long>(seed), layout.name);
+  std::printf("seed %llu, layout %s\n", static_cast<unsigned long long>(seed), layout.place.name);
   std::mt19937_64 random(seed);
   constexpr int depth = nano::TreeView<nanovdb::NanoTree<NanoBuildT>>::depth;
   static_assert(depth == vdb::TreeView<OpenTreeT>::depth, "NanoVDB keeps the tree's depth");
@@ -218,15 +211,7 @@ void check_layout(const Layout& layout, int trees) {
   for (int k = 0; k < depth; ++k) tile_radius[k] = 1 << TreeReference<OpenTreeT>::block_log2(k);
   Tally tally;
   for (int t = 0; t < trees; ++t) {
-    const auto recipe = testing::random_tree<depth>(random, 3, 150, 3, 2, tile_radius, [&](auto& r) {
-      std::uniform_int_distribution<std::size_t> which(0, layout.anchors.size() - 1);
-      std::uniform_int_distribution<int> offset(-layout.anchor_spread, layout.anchor_spread);
-      const Index3& anchor = layout.anchors[which(r)];
-      Index3 c{};
-      for (int a = 0; a < 3; ++a)
-        c[a] = static_cast<std::int32_t>(std::clamp<std::int64_t>(std::int64_t{anchor[a]} + offset(r), INT32_MIN + 8, INT32_MAX - 8));
-      return c;
-    });
+    const auto recipe = testing::recipe_in<depth>(random, layout.place, tile_radius);
     const OpenTreeT openvdb_tree = testing::openvdb_tree_from<OpenTreeT>(recipe);
     const auto copy = nano_copy<NanoBuildT>(openvdb_tree);
     ASSERT_NE(copy.tree, nullptr) << "openToNanoVDB gave no grid of the expected type";
@@ -245,12 +230,9 @@ void check_layout(const Layout& layout, int trees) {
   EXPECT_GT(tally.tiles, 0u);
 }
 
-constexpr std::int32_t top = std::numeric_limits<std::int32_t>::max();
-constexpr std::int32_t bottom = std::numeric_limits<std::int32_t>::min();
-
-const Layout near_origin{"near_origin", {{0, 0, 0}, {-200, 100, -50}}, 300, 10};
-const Layout far_apart{"far_apart", {{0, 0, 0}, {1 << 16, -(1 << 16), 1 << 15}, {-(1 << 14), 1 << 16, -(1 << 16)}}, 40, 5};
-const Layout int32_ends{"int32_ends", {{top - 60, top - 60, top - 60}, {bottom + 60, bottom + 60, bottom + 60}, {top - 60, bottom + 60, 0}}, 40, 2};
+const Layout near_origin{testing::near_origin_layout, 10};
+const Layout far_apart{testing::far_apart_layout, 5};
+const Layout int32_ends{testing::int32_ends_layout, 2};
 
 TEST(NanoVdbSameAnswers, FloatGridNearTheOrigin) { check_layout<openvdb::FloatTree>(near_origin, 3); }
 TEST(NanoVdbSameAnswers, FloatGridFarApart) { check_layout<openvdb::FloatTree>(far_apart, 2); }
@@ -287,25 +269,7 @@ TEST(NanoVdbTreeView, ManyThreadsShareOneGrid) {
   const nano::TreeView<nanovdb::NanoTree<float>> view(*copy.tree);
   std::vector<Ray<double>> rays;
   for (int i = 0; i < 200; ++i) rays.push_back(testing::aimed_ray<double>(random, recipe, 3));
-  const auto trace_all = [&](std::vector<std::vector<ActiveEntry<double>>>& lists) {
-    lists.assign(rays.size(), {});
-    for (std::size_t i = 0; i < rays.size(); ++i)
-      tree::for_each_active(view, rays[i], Convention::cell, Tiles::expanded, [&](const ActiveEntry<double>& e) {
-        lists[i].push_back(e);
-        return true;
-      });
-  };
-  std::vector<std::vector<ActiveEntry<double>>> alone;
-  trace_all(alone);
-  std::size_t active = 0;
-  for (const auto& list : alone) active += list.size();
-  EXPECT_GT(active, rays.size());
-  std::array<std::vector<std::vector<ActiveEntry<double>>>, 4> together;
-  std::vector<std::thread> threads;
-  for (auto& lists : together) threads.emplace_back([&] { trace_all(lists); });
-  for (auto& thread : threads) thread.join();
-  for (const auto& lists : together)
-    for (std::size_t i = 0; i < rays.size(); ++i) ASSERT_TRUE(same(lists[i], alone[i])) << "ray " << i;
+  testing::expect_threads_agree(view, rays);
 }
 
 // OpenVDB #1710 on NanoVDB: a semi-infinite ray (t1 = inf) over an empty grid ends at once

@@ -12,7 +12,6 @@
 #include <limits>
 #include <random>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <openvdb/openvdb.h>
@@ -23,7 +22,9 @@
 #include "celldda_oracle_trees/tree_reference.hpp"
 #include "support/openvdb_tree_from_recipe.hpp"
 #include "support/random_tree.hpp"
+#include "support/threaded_queries.hpp"
 #include "support/trace_list.hpp"
+#include "support/tree_layouts.hpp"
 
 namespace celldda {
 namespace {
@@ -38,12 +39,6 @@ using tree::Tiles;
 constexpr std::uint64_t seed = 8202612;
 constexpr std::size_t node_cap = 20000;  // levels with more entries are not compared
 
-template <class T>
-std::string ray_label(const Ray<T>& ray, Convention convention) {
-  return std::string(convention == Convention::cell ? "cell " : "node ") +
-         (sizeof(T) == 4 ? "float " : "double ") + testing::ray_text(ray);
-}
-
 struct Tally {
   int rays = 0;
   std::uint64_t active = 0;
@@ -56,7 +51,7 @@ struct Tally {
 // library takes it (tree_dda.hpp).
 template <class TreeT, class T>
 void check_ray(const TreeT& openvdb_tree, const Ray<T>& ray, Convention convention, Tally& tally) {
-  const std::string what = ray_label(ray, convention);
+  const std::string what = testing::ray_label(ray, convention);
   const vdb::TreeView<TreeT> view(openvdb_tree);
   constexpr T largest = std::numeric_limits<T>::max();
   const double t0 = std::max<double>(ray.t0, -largest), t1 = std::min<double>(ray.t1, largest);
@@ -171,15 +166,13 @@ void check_ray(const TreeT& openvdb_tree, const Ray<T>& ray, Convention conventi
 }
 
 struct Layout {
-  const char* name;
-  std::vector<Index3> anchors;  // cluster centres are drawn near these
-  int anchor_spread;
+  const testing::TreeLayout& place;
   int rays;  // per tree, convention and precision
 };
 
 template <class TreeT>
 void check_layout(const Layout& layout, int trees) {
-  std::printf("seed %llu, layout %s\n", static_cast<unsigned long long>(seed), layout.name);
+  std::printf("seed %llu, layout %s\n", static_cast<unsigned long long>(seed), layout.place.name);
   std::mt19937_64 random(seed);
   constexpr int depth = vdb::TreeView<TreeT>::depth;
   std::array<int, depth> tile_radius{};
@@ -187,15 +180,7 @@ void check_layout(const Layout& layout, int trees) {
     tile_radius[k] = 1 << TreeReference<TreeT>::block_log2(k);  // tiles within a block or two
   Tally tally;
   for (int t = 0; t < trees; ++t) {
-    const auto recipe = testing::random_tree<depth>(random, 3, 150, 3, 2, tile_radius, [&](auto& r) {
-      std::uniform_int_distribution<std::size_t> which(0, layout.anchors.size() - 1);
-      std::uniform_int_distribution<int> offset(-layout.anchor_spread, layout.anchor_spread);
-      const Index3& anchor = layout.anchors[which(r)];
-      Index3 c{};
-      for (int a = 0; a < 3; ++a)
-        c[a] = static_cast<std::int32_t>(std::clamp<std::int64_t>(std::int64_t{anchor[a]} + offset(r), INT32_MIN + 8, INT32_MAX - 8));
-      return c;
-    });
+    const auto recipe = testing::recipe_in<depth>(random, layout.place, tile_radius);
     const TreeT openvdb_tree = testing::openvdb_tree_from<TreeT>(recipe);
     for (int i = 0; i < layout.rays; ++i)
       for (Convention convention : {Convention::cell, Convention::node}) {
@@ -217,12 +202,9 @@ void check_layout(const Layout& layout, int trees) {
   EXPECT_GT(tally.node_levels_compared, 0);
 }
 
-constexpr std::int32_t top = std::numeric_limits<std::int32_t>::max();
-constexpr std::int32_t bottom = std::numeric_limits<std::int32_t>::min();
-
-const Layout near_origin{"near_origin", {{0, 0, 0}, {-200, 100, -50}}, 300, 12};
-const Layout far_apart{"far_apart", {{0, 0, 0}, {1 << 16, -(1 << 16), 1 << 15}, {-(1 << 14), 1 << 16, -(1 << 16)}}, 40, 6};
-const Layout int32_ends{"int32_ends", {{top - 60, top - 60, top - 60}, {bottom + 60, bottom + 60, bottom + 60}, {top - 60, bottom + 60, 0}}, 40, 2};
+const Layout near_origin{testing::near_origin_layout, 12};
+const Layout far_apart{testing::far_apart_layout, 6};
+const Layout int32_ends{testing::int32_ends_layout, 2};
 
 TEST(OpenVdbTreeQueries, FloatGridNearTheOrigin) { check_layout<openvdb::FloatTree>(near_origin, 4); }
 TEST(OpenVdbTreeQueries, FloatGridFarApart) { check_layout<openvdb::FloatTree>(far_apart, 3); }
@@ -254,30 +236,7 @@ TEST(OpenVdbTreeQueries, ManyThreadsShareOneGrid) {
   const vdb::TreeView<openvdb::FloatTree> view(openvdb_tree);
   std::vector<Ray<double>> rays;
   for (int i = 0; i < 300; ++i) rays.push_back(testing::aimed_ray<double>(random, recipe, 3));
-  const auto trace_all = [&](std::vector<std::vector<ActiveEntry<double>>>& lists) {
-    lists.assign(rays.size(), {});
-    for (std::size_t i = 0; i < rays.size(); ++i)
-      tree::for_each_active(view, rays[i], Convention::cell, Tiles::expanded, [&](const ActiveEntry<double>& e) {
-        lists[i].push_back(e);
-        return true;
-      });
-  };
-  std::vector<std::vector<ActiveEntry<double>>> alone;
-  trace_all(alone);
-  std::size_t active = 0;
-  for (const auto& list : alone) active += list.size();
-  EXPECT_GT(active, rays.size());
-  std::array<std::vector<std::vector<ActiveEntry<double>>>, 4> together;
-  std::vector<std::thread> threads;
-  for (auto& lists : together) threads.emplace_back([&] { trace_all(lists); });
-  for (auto& thread : threads) thread.join();
-  for (const auto& lists : together)
-    for (std::size_t i = 0; i < rays.size(); ++i) {
-      ASSERT_EQ(lists[i].size(), alone[i].size()) << i;
-      for (std::size_t j = 0; j < lists[i].size(); ++j)
-        ASSERT_TRUE(lists[i][j].ijk == alone[i][j].ijk && lists[i][j].t_enter == alone[i][j].t_enter &&
-                    lists[i][j].t_exit == alone[i][j].t_exit);
-    }
+  testing::expect_threads_agree(view, rays);
 }
 
 TEST(OpenVdbTreeView, BlockSizesComeFromTheTreeTypes) {

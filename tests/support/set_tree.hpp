@@ -94,6 +94,12 @@ class SetTree {
     return k == 0 || children_[k - 1].count(block(k - 1, v)) > 0;
   }
 
+  /// The origins of the level-k blocks that are children (k = Depth - 1: the leaves).
+  const std::set<Index3>& children(int k) const { return children_[k]; }
+
+  /// The origins of the level-k blocks that are active tiles.
+  const std::set<Index3>& tiles(int k) const { return tiles_[k]; }
+
  private:
   std::array<unsigned, Depth> log2_;
   std::array<std::set<Index3>, Depth> children_;

@@ -47,4 +47,11 @@ std::string ray_text(const Ray<T>& r) {
   return line;
 }
 
+/// The convention, the precision and the ray in hex floats: one ray of a test that runs both.
+template <class T>
+std::string ray_label(const Ray<T>& ray, Convention convention) {
+  return std::string(convention == Convention::cell ? "cell " : "node ") +
+         (sizeof(T) == 4 ? "float " : "double ") + ray_text(ray);
+}
+
 }  // namespace celldda::testing
