@@ -53,25 +53,27 @@ std::array<double, 3> point_of(const Target& target) {
     const double fraction = *rc::gen::weightedOneOf<double>({
         {3, rc::gen::element(0.0, 1.0)},
         {1, rc::gen::element(0.5, 0.25)},
-        {2, rc::gen::map(any_in(0, 16), [](std::int64_t k) { return k / 16.0; })},
+        {2, rc::gen::map(any_in(0, 16), [](std::int64_t k) { return static_cast<double>(k) / 16; })},
     });
     p[a] = target.lower[a] + fraction * target.edge;
   }
   return p;
 }
 
-// A point of some voxel, leaf or tile of the tree (cell boundaries at half-integers, node
-// boundaries at integers).
+// A point of some voxel of the tree (most often: the rays should meet active voxels), of a
+// block holding one (its leaf, node or top block), or of a tile attempt (cell
+// boundaries at half-integers, node boundaries at integers).
 std::array<double, 3> point_in(const TreeCase& tree_case, Convention convention) {
   const double h = convention == Convention::cell ? 0.5 : 0.0;
-  const std::size_t voxels = tree_case.voxels.size(), tiles = tree_case.tiles.size();
-  const auto pick = static_cast<std::size_t>(*any_in(0, static_cast<std::int64_t>(2 * voxels + tiles) - 1));
-  if (pick < voxels) return point_of(block_target(tree_case.voxels[pick], 0, h));
-  if (pick < 2 * voxels) {  // the voxel's block at some level: its leaf, node or top block
-    const int k = static_cast<int>(*any_in(0, 2));
-    return point_of(block_target(tree_case.voxels[pick - voxels], tree_case.log2[k], h));
-  }
-  const auto& [k, v] = tree_case.tiles[pick - 2 * voxels];
+  const auto pick = [](std::size_t n) {
+    return static_cast<std::size_t>(*any_in(0, static_cast<std::int64_t>(n) - 1));
+  };
+  const Index3& voxel = tree_case.voxels[pick(tree_case.voxels.size())];
+  const int choice = tree_case.tiles.empty() ? *rc::gen::weightedElement<int>({{4, 0}, {1, 1}})
+                                             : *rc::gen::weightedElement<int>({{4, 0}, {1, 1}, {2, 2}});
+  if (choice == 0) return point_of(block_target(voxel, 0, h));
+  if (choice == 1) return point_of(block_target(voxel, tree_case.log2[*any_in(0, 2)], h));
+  const auto& [k, v] = tree_case.tiles[pick(tree_case.tiles.size())];
   return point_of(block_target(v, tree_case.log2[k], h));
 }
 
@@ -79,8 +81,8 @@ std::array<double, 3> point_in(const TreeCase& tree_case, Convention convention)
 double jitter() {
   return *rc::gen::weightedOneOf<double>({
       {2, rc::gen::just(0.0)},
-      {2, rc::gen::map(small_integer(16), [](std::int64_t k) { return k / 4.0; })},
-      {1, rc::gen::map(small_integer(128), [](std::int64_t k) { return k / 16.0; })},
+      {2, rc::gen::map(small_integer(16), [](std::int64_t k) { return static_cast<double>(k) / 4; })},
+      {1, rc::gen::map(small_integer(128), [](std::int64_t k) { return static_cast<double>(k) / 16; })},
   });
 }
 
@@ -239,7 +241,7 @@ rc::Gen<TreeCase> small_tree() {
 template <class T>
 rc::Gen<Ray<T>> tree_ray(const TreeCase& tree_case, Convention convention) {
   return rc::gen::exec([tree_case, convention] {
-    switch (*rc::gen::weightedElement<int>({{4, 0}, {2, 1}, {2, 2}, {1, 3}})) {
+    switch (*rc::gen::weightedElement<int>({{6, 0}, {2, 1}, {1, 2}, {1, 3}})) {
       case 0: return aimed_ray<T>(tree_case, convention);
       case 1: return axis_parallel_ray<T>(tree_case, convention);
       case 2: return random_direction_ray<T>(tree_case, convention);
