@@ -9,3 +9,12 @@ target_link_libraries(celldda_nanovdb_tests PRIVATE
   celldda::nanovdb celldda::openvdb celldda_oracle_trees celldda_project_options GTest::gtest_main)
 target_include_directories(celldda_nanovdb_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 gtest_discover_tests(celldda_nanovdb_tests TEST_PREFIX "nanovdb." DISCOVERY_MODE PRE_TEST)
+
+# The zero crossing through NanoVDB, and firstActive's regressions (OpenVDB #1500, #2009).
+foreach(test zero_crossing first_active_regressions)
+  add_executable(celldda_nanovdb_${test}_tests ${test}_nanovdb_test.cpp)
+  target_link_libraries(celldda_nanovdb_${test}_tests PRIVATE
+    celldda::nanovdb celldda::openvdb celldda_oracle_trees celldda_project_options GTest::gtest_main)
+  target_include_directories(celldda_nanovdb_${test}_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  gtest_discover_tests(celldda_nanovdb_${test}_tests TEST_PREFIX "nanovdb." DISCOVERY_MODE PRE_TEST)
+endforeach()

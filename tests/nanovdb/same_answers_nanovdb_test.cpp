@@ -28,6 +28,7 @@
 #include "celldda_nanovdb/tree_view.hpp"
 #include "celldda_openvdb/tree_view.hpp"
 #include "celldda_oracle_trees/tree_reference.hpp"
+#include "support/nano_copy.hpp"
 #include "support/openvdb_tree_from_recipe.hpp"
 #include "support/random_tree.hpp"
 #include "support/trace_list.hpp"
@@ -44,30 +45,8 @@ using tree::Tiles;
 
 constexpr std::uint64_t seed = 8202613;
 
-// The NanoVDB build type openToNanoVDB makes from an OpenVDB tree of type OpenTreeT by default.
-template <class OpenTreeT>
-using NanoBuildOf = typename nanovdb::OpenToNanoType<typename OpenTreeT::BuildType>::Type;
-
-// A NanoVDB copy of an OpenVDB tree with build type BuildT, and the handle that owns its memory.
-template <class BuildT>
-struct NanoCopy {
-  nanovdb::GridHandle<nanovdb::HostBuffer> handle;
-  const nanovdb::NanoTree<BuildT>* tree = nullptr;
-};
-
-template <class BuildT, class OpenTreeT>
-NanoCopy<BuildT> nano_copy(const OpenTreeT& tree) {
-  const openvdb::Grid<OpenTreeT> grid(std::make_shared<OpenTreeT>(tree));  // a copy: Grid shares its tree
-  // No statistics: NanoVDB 32.4's GridStats grows each bounding box by one voxel, which
-  // overflows int32 for a leaf at its top end (UBSan: NanoVDB.h:1075), and the traversal
-  // needs none of them.
-  NanoCopy<BuildT> copy{nanovdb::openToNanoVDB<nanovdb::HostBuffer, OpenTreeT, BuildT>(
-                            grid, nanovdb::StatsMode::Disable),
-                        nullptr};
-  const auto* nano_grid = copy.handle.template grid<BuildT>();
-  if (nano_grid != nullptr) copy.tree = &nano_grid->tree();
-  return copy;
-}
+using testing::nano_copy;
+using testing::NanoBuildOf;
 
 // Everything the queries say about one ray.
 template <class T>

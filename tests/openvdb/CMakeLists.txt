@@ -8,3 +8,19 @@ target_link_libraries(celldda_openvdb_tests PRIVATE
   celldda::openvdb celldda_oracle_trees celldda_project_options GTest::gtest_main)
 target_include_directories(celldda_openvdb_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 gtest_discover_tests(celldda_openvdb_tests TEST_PREFIX "openvdb." DISCOVERY_MODE PRE_TEST)
+
+# The zero crossing on level-set spheres against the oracle's tree reference.
+add_executable(celldda_openvdb_zero_crossing_tests zero_crossing_openvdb_test.cpp)
+target_link_libraries(celldda_openvdb_zero_crossing_tests PRIVATE
+  celldda::openvdb celldda_oracle_trees celldda_project_options GTest::gtest_main)
+target_include_directories(celldda_openvdb_zero_crossing_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+gtest_discover_tests(celldda_openvdb_zero_crossing_tests TEST_PREFIX "openvdb." DISCOVERY_MODE PRE_TEST)
+
+# OpenVDB's own tests reproduced (TestVolumeRayIntersector, TestLevelSetRayIntersector).
+foreach(upstream volume_ray_intersector level_set_ray_intersector)
+  add_executable(celldda_openvdb_${upstream}_upstream_tests ${upstream}_upstream_test.cpp)
+  target_link_libraries(celldda_openvdb_${upstream}_upstream_tests PRIVATE
+    celldda::openvdb celldda_oracle_trees celldda_project_options GTest::gtest_main)
+  target_include_directories(celldda_openvdb_${upstream}_upstream_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  gtest_discover_tests(celldda_openvdb_${upstream}_upstream_tests TEST_PREFIX "openvdb." DISCOVERY_MODE PRE_TEST)
+endforeach()

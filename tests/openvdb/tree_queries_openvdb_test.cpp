@@ -5,14 +5,16 @@
 // leaves, active and inactive tiles at every level, negative coordinates, clusters far apart
 // and near both ends of int32), random rays, both conventions, both precisions; every value
 // type the adapter promises; trees that are not 5-4-3; semi-infinite rays over empty and
-// tiled grids (OpenVDB #1710).
+// tiled grids, and the ray of OpenVDB #1710 itself.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdio>
 #include <limits>
 #include <random>
 #include <string>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 #include <openvdb/openvdb.h>
@@ -318,6 +320,55 @@ TEST(OpenVdbTreeQueries, SemiInfiniteRays) {
     check_ray(tiled, Ray<double>{{-400.25, 5.125, 9.0625}, {1, 0.0078125, 0.00390625}, -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()}, convention, tally);
   }
   EXPECT_GT(tally.active, 4096u);  // the root tile's voxels, expanded
+}
+
+// OpenVDB #1710 as the issue states it: math::Ray's defaults (origin 0, direction +x, t0 =
+// 1e-9, t1 = DBL_MAX), which VolumeHDDA marches forever over an empty grid. Here: over an empty
+// grid nothing is visited; over a grid whose content lies behind the ray, nothing; over a root
+// tile at the origin and one 2^20 voxels further along x, exactly the 257 root blocks of the
+// tree's bounds on the ray are visited at the top level, and the walk ends there.
+TEST(OpenVdbTreeQueries, SemiInfiniteRayOfIssue1710) {
+  const Ray<double> ray{{0, 0, 0}, {1, 0, 0}, 1e-9, std::numeric_limits<double>::max()};
+  const Ray<float> ray_f{{0, 0, 0}, {1, 0, 0}, 1e-9f, std::numeric_limits<float>::infinity()};
+  const auto count_nodes = [](const auto& view, const auto& r, std::array<int, 32>& by_level) {
+    by_level.fill(0);
+    int visits = 0;
+    using T = std::decay_t<decltype(r.t0)>;
+    const auto result = tree::for_each_node(view, r, Convention::node, [&](const NodeVisit<T>& v) {
+      ++visits;
+      ++by_level[v.level];
+      return true;
+    });
+    EXPECT_EQ(result.error, RayError::none);
+    return visits;
+  };
+  std::array<int, 32> by_level{};
+  const openvdb::FloatTree empty;
+  EXPECT_EQ(count_nodes(vdb::TreeView<openvdb::FloatTree>(empty), ray, by_level), 0);
+  EXPECT_EQ(count_nodes(vdb::TreeView<openvdb::FloatTree>(empty), ray_f, by_level), 0);
+
+  openvdb::FloatTree behind;
+  behind.addTile(3, openvdb::Coord(-8192, 0, 0), 1.0f, true);
+  behind.setValueOn(openvdb::Coord(-5, 3, 0), 1.0f);
+  EXPECT_EQ(count_nodes(vdb::TreeView<openvdb::FloatTree>(behind), ray, by_level), 0);
+
+  openvdb::FloatTree tiled;
+  tiled.addTile(3, openvdb::Coord(0, 0, 0), 1.0f, true);
+  tiled.addTile(3, openvdb::Coord(1 << 20, 0, 0), 1.0f, true);
+  const vdb::TreeView<openvdb::FloatTree> tiled_view(tiled);
+  for (int precision = 0; precision < 2; ++precision) {
+    const int visits = precision == 0 ? count_nodes(tiled_view, ray, by_level) : count_nodes(tiled_view, ray_f, by_level);
+    EXPECT_EQ(visits, (1 << 20) / 4096 + 1);
+    EXPECT_EQ(by_level[12], (1 << 20) / 4096 + 1);
+  }
+  int spans = 0;
+  tree::for_each_span(tiled_view, ray, Convention::node, [&](const Span<double>& s) {
+    EXPECT_EQ(s.t_enter, spans == 0 ? 1e-9 : double(1 << 20));
+    EXPECT_EQ(s.t_exit, spans == 0 ? 4096.0 : double((1 << 20) + 4096));
+    ++spans;
+    return true;
+  });
+  EXPECT_EQ(spans, 2);
 }
 
 }  // namespace

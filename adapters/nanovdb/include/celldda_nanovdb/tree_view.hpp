@@ -1,7 +1,9 @@
 // A NanoVDB tree as a celldda tree view (celldda/tree/tree_view.hpp): any build type a
 // nanovdb::NanoGrid<BuildT> takes (float, double, Vec3f, ValueMask, bool, Fp4 .. FpN, ...).
 // The block sizes come from the tree's own node types (each node's TOTAL), never a fixed 5-4-3.
-// Index-space rays only: the grid's map is not applied.
+// Index-space rays only: the grid's map is not applied. A tree of scalar values (float,
+// double, integers, and the quantized Fp4 .. FpN, read as float; not bool, ValueMask or the
+// index grids) also offers them (Value, value()), which the zero crossing needs.
 //
 // Root tiles and internal-node tiles are read as the OpenVDB adapter reads them: an active tile
 // is a block of active voxels, an inactive tile or an absent child is nothing to visit. The
@@ -13,12 +15,14 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <type_traits>
 
 #include <nanovdb/NanoVDB.h>
 
 #include "celldda/ray.hpp"
 #include "celldda/tree/tree_queries.hpp"
 #include "celldda/tree/tree_view.hpp"
+#include "celldda/tree/zero_crossing.hpp"
 
 namespace celldda::nano {
 
@@ -34,12 +38,23 @@ struct Below<Node, 0> {
   using type = Node;
 };
 
+// Value, for the trees whose values are scalars only (tree_view.hpp's optional part); an
+// index grid's values are offsets into arrays, no samples.
+template <class BuildT, class ValueT,
+          bool = tree::is_scalar_value_v<ValueT> && !std::is_same_v<BuildT, ::nanovdb::ValueIndex>>
+struct ValueTypeOf {};
+template <class BuildT, class ValueT>
+struct ValueTypeOf<BuildT, ValueT, true> {
+  /// The tree's scalar value type.
+  using Value = ValueT;
+};
+
 }  // namespace detail
 
 /// The tree view of a NanoVDB tree of type TreeT (nanovdb::NanoTree<BuildT>). The tree must
 /// outlive the view and must not change while queries run.
 template <class TreeT>
-class TreeView {
+class TreeView : public detail::ValueTypeOf<typename TreeT::BuildType, typename TreeT::ValueType> {
   using RootT = typename TreeT::RootType;
   template <int K>
   using BlockT = typename detail::Below<typename RootT::ChildNodeType, K>::type;  // level k's nodes
@@ -84,6 +99,14 @@ class TreeView {
     return probe_from<0>(k, parent, ::nanovdb::Coord(origin[0], origin[1], origin[2]), child);
   }
 
+  /// The value of what probe(k, parent, origin, ...) addresses when it is not a child: a
+  /// tile's value (the background for an absent root block) or a voxel's. Scalar trees only.
+  template <class V = typename TreeT::ValueType,
+            std::enable_if_t<std::is_same_v<typename detail::ValueTypeOf<typename TreeT::BuildType, V>::Value, V>, int> = 0>
+  V value(int k, Handle parent, const Index3& origin) const {
+    return value_from<0>(k, parent, ::nanovdb::Coord(origin[0], origin[1], origin[2]));
+  }
+
  private:
   template <int K>
   void fill_log2() {
@@ -122,6 +145,22 @@ class TreeView {
         return tree::NodeState::child;
       }
       return node->valueMask().isOn(n) ? tree::NodeState::active : tree::NodeState::inactive;
+    }
+  }
+
+  template <int K>
+  typename TreeT::ValueType value_from(int k, Handle parent, const ::nanovdb::Coord& ijk) const {
+    if constexpr (K < depth) {
+      if (k != K) return value_from<K + 1>(k, parent, ijk);
+    }
+    if constexpr (K == depth) {  // a voxel of a leaf
+      return static_cast<const BlockT<depth - 1>*>(parent)->getValue(ijk);
+    } else if constexpr (K == 0) {  // a root tile, or the background where the table has none
+      const auto* tile = root_.probeTile(ijk);
+      return tile == nullptr ? root_.background() : tile->value;
+    } else {  // a tile of an internal node
+      const auto* node = static_cast<const BlockT<K - 1>*>(parent);
+      return node->data()->getValue(BlockT<K - 1>::CoordToOffset(ijk));
     }
   }
 

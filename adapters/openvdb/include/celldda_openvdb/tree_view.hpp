@@ -2,6 +2,8 @@
 // (the block sizes come from the tree's own node types, its NodeChain, never a fixed 5-4-3)
 // and any value type (FloatGrid, DoubleGrid, BoolGrid, MaskGrid, Vec3fGrid, PointIndexGrid,
 // PointDataGrid, level sets). Index-space rays only: the grid's transform is not applied.
+// A tree of scalar values (float, double, integers; not bool) also offers them (Value,
+// value()), which the zero crossing needs.
 //
 // The view reads the tree and never writes it, keeps no cache and holds no ValueAccessor:
 // each traversal's node pointers, in its own stack, are its accessor state, so one view serves
@@ -11,19 +13,34 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <type_traits>
 
 #include <openvdb/openvdb.h>
 
 #include "celldda/ray.hpp"
 #include "celldda/tree/tree_queries.hpp"
 #include "celldda/tree/tree_view.hpp"
+#include "celldda/tree/zero_crossing.hpp"
 
 namespace celldda::vdb {
+
+namespace detail {
+
+// Value, for the trees whose values are scalars only (tree_view.hpp's optional part).
+template <class ValueT, bool = tree::is_scalar_value_v<ValueT>>
+struct ValueTypeOf {};
+template <class ValueT>
+struct ValueTypeOf<ValueT, true> {
+  /// The tree's scalar value type.
+  using Value = ValueT;
+};
+
+}  // namespace detail
 
 /// The tree view of an OpenVDB tree of type TreeT. The tree must outlive the view and must not
 /// change while queries run.
 template <class TreeT>
-class TreeView {
+class TreeView : public detail::ValueTypeOf<typename TreeT::ValueType> {
   using RootT = typename TreeT::RootNodeType;
   // Leaf first, root last: NodeChain::Get<0> is the leaf, Get<RootT::LEVEL> the root.
   using NodeChain = typename RootT::NodeChainType;
@@ -62,6 +79,13 @@ class TreeView {
 
   tree::NodeState probe(int k, Handle parent, const Index3& origin, Handle& child) const {
     return probe_from<0>(k, parent, ::openvdb::Coord(origin[0], origin[1], origin[2]), child);
+  }
+
+  /// The value of what probe(k, parent, origin, ...) addresses when it is not a child: a
+  /// tile's value (the background for an absent root block) or a voxel's. Scalar trees only.
+  template <class V = typename TreeT::ValueType, std::enable_if_t<tree::is_scalar_value_v<V>, int> = 0>
+  V value(int k, Handle parent, const Index3& origin) const {
+    return value_from<0>(k, parent, ::openvdb::Coord(origin[0], origin[1], origin[2]));
   }
 
  private:
@@ -104,6 +128,23 @@ class TreeView {
         return tree::NodeState::child;
       }
       return node->isValueMaskOn(n) ? tree::NodeState::active : tree::NodeState::inactive;
+    }
+  }
+
+  template <int K>
+  typename TreeT::ValueType value_from(int k, Handle parent, const ::openvdb::Coord& xyz) const {
+    if constexpr (K < depth) {
+      if (k != K) return value_from<K + 1>(k, parent, xyz);
+    }
+    if constexpr (K == depth) {  // a voxel of a leaf
+      using LeafT = typename NodeChain::template Get<0>;
+      return static_cast<const LeafT*>(parent)->getValue(xyz);
+    } else if constexpr (K == 0) {  // a root tile, or the background where the table has none
+      return root_.getValue(xyz);
+    } else {  // a tile of an internal node
+      using ParentT = typename NodeChain::template Get<depth - K>;
+      const auto* node = static_cast<const ParentT*>(parent);
+      return node->getTable()[ParentT::coordToOffset(xyz)].getValue();
     }
   }
 

@@ -56,12 +56,26 @@ RayError validate_tree_ray(const Ray<T>& ray) {
   return RayError::none;
 }
 
+namespace detail {
+
+template <class Visitor, class = void>
+struct reads_values : std::false_type {};
+template <class Visitor>
+struct reads_values<Visitor, std::enable_if_t<Visitor::reads_values>> : std::true_type {};
+
+}  // namespace detail
+
 /// One hierarchical traversal of one ray through one tree view. Construct, then run() with a
 /// visitor that has
 ///   bool node(const NodeVisit<T>&)      every block examined at a tree level (false: stop)
 ///   bool active(const ActiveEntry<T>&)  every active voxel, or tile with Tiles::whole
 ///   bool gap()                          an inactive block or voxel was passed over
-/// called in increasing time.
+/// called in increasing time. A visitor with `static constexpr bool reads_values = true` (on a
+/// view with values, tree_view.hpp) has instead
+///   bool start(const Index3& voxel, T t) the first voxel of the clipped ray and its time,
+///                                        before anything else
+///   bool active(const ActiveEntry<T>&, const typename View::Value&)
+///                                        every active voxel or tile with its value
 template <class T, class View>
 class TreeDDA {
  public:
@@ -86,6 +100,12 @@ class TreeDDA {
     Instant start{-1, static_cast<double>(ray_.t0)}, end{-1, static_cast<double>(ray_.t1)};
     std::array<std::int64_t, 3> first{}, last{};
     if (!clip(start, end, first, last)) return true;
+    if constexpr (detail::reads_values<Visitor>::value) {
+      static_assert(has_values_v<View>, "a visitor that reads values needs a view with values");
+      const Index3 voxel{static_cast<std::int32_t>(first[0]), static_cast<std::int32_t>(first[1]),
+                         static_cast<std::int32_t>(first[2])};  // inside the bounds: int32
+      if (!visitor.start(voxel, round_instant<T>(line_, start, counts_))) return false;
+    }
     int top = 0;
     open(frames_[0], 0, view_.root(), false, start, end,
          round_instant<T>(line_, start, counts_), round_instant<T>(line_, end, counts_), first,
@@ -104,7 +124,9 @@ class TreeDDA {
                         view_.probe(View::depth, frame.node, entry.ijk, unused) == NodeState::active;
         if (!on) {
           if (!visitor.gap()) return false;
-        } else if (!visitor.active(ActiveEntry<T>{entry.ijk, entry.t_enter, entry.t_exit, 0})) {
+        } else if (!report(visitor, ActiveEntry<T>{entry.ijk, entry.t_enter, entry.t_exit, 0},
+                           frame.all_active ? frame.tile_k : View::depth, frame.node,
+                           frame.all_active ? frame.tile_origin : entry.ijk)) {
           return false;
         }
         continue;
@@ -117,13 +139,17 @@ class TreeDDA {
       if (state == NodeState::inactive) {
         if (!visitor.gap()) return false;
       } else if (state == NodeState::active && tiles_ == Tiles::whole) {
-        if (!visitor.active(ActiveEntry<T>{entry.ijk, entry.t_enter, entry.t_exit, level}))
+        if (!report(visitor, ActiveEntry<T>{entry.ijk, entry.t_enter, entry.t_exit, level},
+                    frame.k, frame.node, entry.ijk))
           return false;
       } else {
         const bool tile = state == NodeState::active;
         const int k = tile ? View::depth : frame.k + 1;
-        descend(frames_[++top], k, tile ? frame.node : child, tile, entry, level, entry_start,
-                entry_end);
+        Frame& below = frames_[top + 1];
+        descend(below, k, tile ? frame.node : child, tile, entry, level, entry_start, entry_end);
+        below.tile_k = frame.k;  // read by the voxels of a tile only
+        below.tile_origin = entry.ijk;
+        ++top;
       }
     }
     return true;
@@ -142,11 +168,25 @@ class TreeDDA {
     int k = 0;             // the view's level of the entries: depth for voxels
     Handle node{};         // the node that holds the entries
     bool all_active = false;  // voxels of an active tile
+    int tile_k = 0;           // that tile's level and origin in `node`, for its value
+    Index3 tile_origin{};
     Entry<T> upcoming{};
     bool has_upcoming = false;
     Instant boundary{};    // where the upcoming entry starts, exactly
     Instant end{};         // where the frame's range ends, exactly
   };
+
+  // An active voxel or tile to the visitor, with the value `probe(k, node, where)` addresses
+  // when the visitor reads values.
+  template <class Visitor>
+  bool report(Visitor& visitor, const ActiveEntry<T>& e, int k, Handle node, const Index3& where) {
+    if constexpr (detail::reads_values<Visitor>::value) {
+      return visitor.active(e, view_.value(k, node, where));
+    } else {
+      (void)k, (void)node, (void)where;
+      return visitor.active(e);
+    }
+  }
 
   unsigned level_of(int k) const { return k == View::depth ? 0 : view_.block_log2(k); }
 

@@ -18,14 +18,38 @@
 //                                        inside the node `parent` (root() for k = 0), setting
 //                                        `child` when it is one; for k == depth, the voxel
 //                                        `origin` inside the leaf `parent` (active or inactive)
+// A view of a grid with scalar values (FloatGrid, DoubleGrid, level sets, integer grids) may
+// also offer them; only the queries that need values (the zero crossing) ask for them:
+//   using Value = ...;                  the scalar value type (float, double, an integer)
+//   Value value(int k, Handle parent, const Index3& origin) const;
+//                                        what probe(k, parent, origin, ...) addresses, when it
+//                                        is not a child: for k < depth the tile's value (for an
+//                                        absent block of the root, the background), for
+//                                        k == depth the voxel's value, active or inactive
+// Grids without one scalar value a voxel (MaskGrid, BoolGrid, Vec3fGrid, PointIndexGrid,
+// PointDataGrid, NanoVDB's index grids) have no Value, and the zero crossing does not compile
+// for them (a static_assert says why); every other query works on every view.
 // Every call must be safe to make from many threads at once (read-only state).
 #pragma once
 
 #include <cstdint>
+#include <type_traits>
 
 #include "celldda/ray.hpp"
 
 namespace celldda::tree {
+
+/// Whether a tree view offers values (the optional part of the concept above).
+template <class View, class = void>
+struct has_values : std::false_type {};
+template <class View>
+struct has_values<View, std::void_t<typename View::Value>> : std::true_type {};
+template <class View>
+inline constexpr bool has_values_v = has_values<View>::value;
+
+/// The value types a view may offer: arithmetic, not bool (a bool or a mask has no sign).
+template <class V>
+inline constexpr bool is_scalar_value_v = std::is_arithmetic_v<V> && !std::is_same_v<V, bool>;
 
 /// What a tree holds at a block or voxel.
 enum class NodeState : std::uint8_t {

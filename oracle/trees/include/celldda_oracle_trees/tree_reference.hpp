@@ -42,6 +42,20 @@ struct ExactNode {
   int state;          ///< 0 inactive, 1 active tile, 2 child (tree::NodeState's order)
 };
 
+/// The reference zero crossing (contract section 9) of one ray, values read through OpenVDB.
+template <class Value>
+struct ExactCrossing {
+  bool started = false;  ///< the ray meets the tree's bounds
+  ExactEntry start;      ///< the first entry of the clipped list (its t_enter: where it starts)
+  Value start_value{};   ///< v0, active or not
+  bool found = false;    ///< an active entry with the sign opposite to v0's
+  ExactEntry crossing;
+  Value value{};
+  bool has_before = false;  ///< the last active entry before it with v0's sign
+  ExactEntry before;
+  Value before_value{};
+};
+
 /// The reference answers for one ray (a line and [t0, t1], both finite) through one tree.
 template <class TreeT>
 class TreeReference {
@@ -106,6 +120,40 @@ class TreeReference {
     return list;
   }
 
+  /// The zero crossing, from a list from active_voxels(): v0 at the first entry of the ray
+  /// clipped to the box of the root's children and active tiles (OpenVDB's getValue, active or
+  /// not), then the first active entry whose value is > 0 where v0 < 0 or < 0 where v0 > 0
+  /// (none for v0 = +-0 or NaN), and the last one before it with v0's strict sign.
+  template <class Value = typename TreeT::ValueType>
+  ExactCrossing<Value> zero_crossing(const std::vector<ExactEntry>& active) const {
+    ExactCrossing<Value> result;
+    const auto bounds = root_bounds();
+    if (!bounds) return result;
+    std::vector<ExactEntry> head = trace_box(*bounds, 0, 2);
+    if (head.empty()) return result;
+    result.started = true;
+    result.start = head.front();
+    const auto value = [&](const Index3& ijk) { return tree_.getValue(::openvdb::Coord(ijk[0], ijk[1], ijk[2])); };
+    result.start_value = value(result.start.ijk);
+    const Value v0 = result.start_value;
+    if (!(v0 > 0 || v0 < 0)) return result;
+    for (const ExactEntry& e : active) {
+      const Value v = value(e.ijk);
+      if ((v0 > 0 && v < 0) || (v0 < 0 && v > 0)) {
+        result.found = true;
+        result.crossing = e;
+        result.value = v;
+        return result;
+      }
+      if ((v0 > 0 && v > 0) || (v0 < 0 && v < 0)) {
+        result.has_before = true;
+        result.before = e;
+        result.before_value = v;
+      }
+    }
+    return result;
+  }
+
   /// The blocks a walk examines at each level k (0: the root's children), each level's list in
   /// order: the flat list at that level's block size inside the root's bounds (k = 0) or inside
   /// each child node of level k - 1. False when some region's list was cut at `cap` entries
@@ -114,13 +162,7 @@ class TreeReference {
     bool whole = true;
     for (auto& level : levels) level.clear();
     // Level 0: the box of the root's children and active tiles.
-    std::optional<::openvdb::CoordBBox> bounds;
-    const auto include = [&](const ::openvdb::Coord& origin) {
-      const ::openvdb::CoordBBox box(origin, origin.offsetBy(RootT::ChildNodeType::DIM - 1));
-      if (bounds) bounds->expand(box); else bounds = box;
-    };
-    for (auto child = tree_.root().cbeginChildOn(); child; ++child) include(child->origin());
-    for (auto tile = tree_.root().cbeginValueOn(); tile; ++tile) include(tile.getCoord());
+    const std::optional<::openvdb::CoordBBox> bounds = root_bounds();
     if (bounds) whole = add_nodes(levels[0], *bounds, 0, cap) && whole;
     // Level k > 0: inside every node of OpenVDB level depth - k (the parents).
     for (auto node = tree_.cbeginNode(); node; ++node) {
@@ -148,6 +190,18 @@ class TreeReference {
 
  private:
   static constexpr std::size_t no_cap = static_cast<std::size_t>(-1);
+
+  // The box of the root's children and active tiles (their whole blocks), if any.
+  std::optional<::openvdb::CoordBBox> root_bounds() const {
+    std::optional<::openvdb::CoordBBox> bounds;
+    const auto include = [&](const ::openvdb::Coord& origin) {
+      const ::openvdb::CoordBBox box(origin, origin.offsetBy(RootT::ChildNodeType::DIM - 1));
+      if (bounds) bounds->expand(box); else bounds = box;
+    };
+    for (auto child = tree_.root().cbeginChildOn(); child; ++child) include(child->origin());
+    for (auto tile = tree_.root().cbeginValueOn(); tile; ++tile) include(tile.getCoord());
+    return bounds;
+  }
 
   template <int N>
   static void fill_totals(std::array<unsigned, depth>& totals) {

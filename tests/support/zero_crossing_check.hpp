@@ -1,0 +1,107 @@
+// Test support: one ray's zero crossing through any tree view with values, checked against the
+// oracle's tree reference (its own exact voxel list, values read through OpenVDB), and its
+// refined hit against the level-set sphere's exact distance within the bound refine_crossing
+// states. Include only from tests that use OpenVDB and the oracle.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "celldda/tree/zero_crossing.hpp"
+#include "celldda_oracle_trees/tree_reference.hpp"
+#include "support/level_set_spheres.hpp"
+#include "support/trace_list.hpp"
+
+namespace celldda::testing {
+
+/// What the checks met, for the tests' own "did the rays do anything" assertions.
+struct CrossingTally {
+  int rays = 0;
+  int found = 0;
+  int none = 0;
+  int with_before = 0;
+  int refined = 0;          // hits checked against the sphere's distance
+  double worst_ratio = 0;   // the largest |distance| / (bound + value error) met
+};
+
+template <class T>
+std::string crossing_label(const Ray<T>& ray, Convention convention) {
+  return std::string(convention == Convention::cell ? "cell " : "node ") + (sizeof(T) == 4 ? "float " : "double ") +
+         ray_text(ray);
+}
+
+template <class T>
+bool same_entry(const tree::ActiveEntry<T>& got, const oracle::ExactEntry& want) {
+  return got.ijk == want.ijk && got.t_enter == oracle::trees::rounded<T>(want.t_enter) &&
+         got.t_exit == oracle::trees::rounded<T>(want.t_exit);
+}
+
+/// The crossing through `view` against the reference over `tree` (the tree the view shows, or
+/// its source), and, with a sphere, the refined hit against its distance. Returns the crossing.
+template <class T, class View, class TreeT>
+tree::ZeroCrossing<T, typename View::Value> check_crossing(const View& view, const TreeT& tree,
+                                                           const Sphere* sphere, const Ray<T>& ray,
+                                                           Convention convention, CrossingTally& tally) {
+  using tree::CrossingOutcome;
+  const std::string what = crossing_label(ray, convention);
+  const auto got = tree::first_zero_crossing(view, ray, convention);
+  ++tally.rays;
+  constexpr T largest = std::numeric_limits<T>::max();
+  const double t0 = std::max<double>(ray.t0, -largest), t1 = std::min<double>(ray.t1, largest);
+  const oracle::trees::TreeReference<TreeT> reference(
+      tree, {ray.origin[0], ray.origin[1], ray.origin[2], ray.direction[0], ray.direction[1], ray.direction[2]}, t0,
+      t1, convention);
+  const auto want = reference.zero_crossing(reference.active_voxels());
+  EXPECT_EQ(got.error, RayError::none) << what;
+  EXPECT_EQ(got.outcome != CrossingOutcome::missed, want.started) << what;
+  if (!want.started || got.outcome == CrossingOutcome::missed) return got;
+  EXPECT_EQ(got.start_ijk, want.start.ijk) << what;
+  EXPECT_EQ(got.t_start, oracle::trees::rounded<T>(want.start.t_enter)) << what;
+  EXPECT_EQ(got.start_value, want.start_value) << what;
+  EXPECT_EQ(got.outcome == CrossingOutcome::found, want.found) << what;
+  if (got.outcome != CrossingOutcome::found || !want.found) {
+    tally.none += got.outcome == CrossingOutcome::none;
+    return got;
+  }
+  ++tally.found;
+  EXPECT_TRUE(same_entry(got.crossing.entry, want.crossing))
+      << what << ": crossing " << got.crossing.entry.ijk[0] << " " << got.crossing.entry.ijk[1] << " "
+      << got.crossing.entry.ijk[2] << ", want " << want.crossing.ijk[0] << " " << want.crossing.ijk[1] << " "
+      << want.crossing.ijk[2];
+  EXPECT_EQ(got.crossing.value, want.value) << what;
+  EXPECT_EQ(got.has_before, want.has_before) << what;
+  if (got.has_before && want.has_before) {
+    ++tally.with_before;
+    EXPECT_TRUE(same_entry(got.before.entry, want.before)) << what << ": before";
+    EXPECT_EQ(got.before.value, want.before_value) << what;
+  }
+  const tree::RefinedHit hit = tree::refine_crossing(got, ray, convention);
+  const double s_b = std::clamp(0.5 * got.crossing.entry.t_enter + 0.5 * got.crossing.entry.t_exit,
+                                static_cast<double>(got.crossing.entry.t_enter),
+                                static_cast<double>(got.crossing.entry.t_exit));
+  EXPECT_LE(hit.t, s_b) << what;
+  EXPECT_GE(hit.t, static_cast<double>(got.has_before ? got.before.entry.t_enter : got.t_start)) << what;
+  // The bound holds where both samples are samples of the distance: the before voxel is active
+  // (in the narrow band); without one, the start value is +-background, no distance.
+  if (sphere != nullptr && got.has_before) {
+    std::array<double, 3> o{}, d{}, p{};
+    for (int a = 0; a < 3; ++a) {
+      o[a] = ray.origin[a];
+      d[a] = ray.direction[a];
+      p[a] = o[a] + hit.t * d[a];
+    }
+    const double distance = std::fabs(sphere->distance(p));
+    const double allowed = hit.bound + sphere->value_error() + sphere->distance_rounding(o, d, hit.t);
+    EXPECT_LE(distance, allowed) << what << ": refined t " << hit.t << ", bound " << hit.bound;
+    ++tally.refined;
+    tally.worst_ratio = std::max(tally.worst_ratio, distance / allowed);
+  }
+  return got;
+}
+
+}  // namespace celldda::testing
