@@ -1,6 +1,6 @@
 // Zero heap allocations per ray in the tree queries. Global operator new is replaced by a
 // counting one; a seeded random tree held in sets is built (its set-up allocates), then every
-// query runs over seeded random rays in both conventions and precisions inside the counted
+// query (the zero crossing too, over the same tree with values) runs over seeded random rays in both conventions and precisions inside the counted
 // window with sinks that allocate nothing: any allocation there fails the test. A plain main,
 // so that no test framework allocates inside the window.
 #include <cstdint>
@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "celldda/tree/tree_queries.hpp"
+#include "celldda/tree/zero_crossing.hpp"
 #include "support/random_tree.hpp"
 #include "support/set_tree.hpp"
 
@@ -34,9 +35,17 @@ namespace {
 
 using namespace celldda;
 
+// The set tree with values: a sign pattern of the coordinates (flips every 4 voxels), so that
+// the zero crossing finds crossings on most rays.
+struct ValuedSetTree : testing::SetTree<3> {
+  using SetTree::SetTree;
+  using Value = float;
+  Value value(int, Handle, const Index3& ijk) const { return ((ijk[0] ^ ijk[1] ^ ijk[2]) & 4) != 0 ? 1.0f : -1.0f; }
+};
+
 template <class T>
-bool check(const testing::SetTree<3>& tree, const std::vector<Ray<T>>& rays, Convention convention) {
-  std::uint64_t active = 0, spans = 0, nodes = 0, firsts = 0;
+bool check(const ValuedSetTree& tree, const std::vector<Ray<T>>& rays, Convention convention) {
+  std::uint64_t active = 0, spans = 0, nodes = 0, firsts = 0, crossings = 0;
   const std::uint64_t before = allocations;
   for (const Ray<T>& ray : rays) {
     tree::for_each_active(tree, ray, convention, tree::Tiles::expanded, [&](const tree::ActiveEntry<T>&) {
@@ -52,13 +61,15 @@ bool check(const testing::SetTree<3>& tree, const std::vector<Ray<T>>& rays, Con
       return true;
     });
     firsts += tree::first_active(tree, ray, convention).has_value();
+    crossings += tree::first_zero_crossing(tree, ray, convention).outcome == tree::CrossingOutcome::found;
   }
   const std::uint64_t counted = allocations - before;
-  const bool ok = counted == 0 && active > 0 && spans > 0 && nodes > 0 && firsts > 0;
-  std::printf("%s %s: %llu active, %llu spans, %llu nodes, %llu firsts, %llu allocations%s\n",
+  const bool ok = counted == 0 && active > 0 && spans > 0 && nodes > 0 && firsts > 0 && crossings > 0;
+  std::printf("%s %s: %llu active, %llu spans, %llu nodes, %llu firsts, %llu crossings, %llu allocations%s\n",
               convention == Convention::cell ? "cell" : "node", sizeof(T) == 4 ? "float " : "double",
               static_cast<unsigned long long>(active), static_cast<unsigned long long>(spans),
               static_cast<unsigned long long>(nodes), static_cast<unsigned long long>(firsts),
+              static_cast<unsigned long long>(crossings),
               static_cast<unsigned long long>(counted), ok ? "" : "  FAILED");
   return ok;
 }
@@ -74,7 +85,7 @@ int main() {
                                                 std::uniform_int_distribution<int> offset(-300, 300);
                                                 return Index3{offset(r), offset(r), offset(r)};
                                               });
-  testing::SetTree<3> tree({12, 7, 3});
+  ValuedSetTree tree({12, 7, 3});
   for (const Index3& v : recipe.voxels) tree.add_voxel(v);
   for (const auto& [k, v] : recipe.tiles) tree.add_tile(k, v);
   std::vector<Ray<double>> rays_d;

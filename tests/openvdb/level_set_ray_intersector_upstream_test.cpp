@@ -1,8 +1,8 @@
 // OpenVDB's own TestLevelSetRayIntersector (tests and testMissedIntersections), reproduced:
 // openvdb/openvdb/unittest/TestLevelSetRayIntersector.cc at AcademySoftwareFoundation/openvdb
 // commit 568538e9ecee4aa4da1735c2cbd7ad27bea1c2d1. The same spheres (tools::createLevelSetSphere)
-// and world rays; OpenVDB's LevelSetRayIntersector is run on each and held to the upstream
-// expectations (1e-6), and celldda's zero crossing on the index-space ray (eye / s, dir / s:
+// and world rays; OpenVDB's LevelSetRayIntersector (the installed 10.0) is run on each and held
+// to the upstream expectations (1e-6), and celldda's zero crossing on the index-space ray (eye / s, dir / s:
 // the grid's transform is a uniform scale s, and t is the same in both spaces) is checked:
 //   - its crossing voxel, times and values against the oracle's tree reference, exactly;
 //   - the refined hit against the sphere the grid samples (index centre float(C / s), radius
@@ -13,6 +13,8 @@
 // Both conventions (cell is where the samples sit: at the voxels' centres); double rays.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 

@@ -2,7 +2,8 @@
 // openvdb/openvdb/unittest/TestVolumeRayIntersector.cc at AcademySoftwareFoundation/openvdb
 // commit 568538e9ecee4aa4da1735c2cbd7ad27bea1c2d1, the same grids (the dilated ones dilated as
 // the intersector dilates its copy: NN_FACE, IGNORE_TILES), the same index-space rays
-// (math::Ray's defaults t0 = 1e-9, t1 = DBL_MAX), node convention as OpenVDB runs them.
+// (math::Ray's defaults t0 = 1e-9, t1 = DBL_MAX), node convention as OpenVDB runs them. The
+// OpenVDB run here is the installed library (10.0), the test's text is the repository head's.
 //
 // VolumeRayIntersector::march reports the time spans of leaf nodes and active tiles, not of
 // voxels. So each case checks, against times derived by hand (every one an exact double):
@@ -14,10 +15,10 @@
 //     expectations describe the leaves the ray meets, not the active voxels.
 #include <gtest/gtest.h>
 
-#include <cmath>
+#include <algorithm>
 #include <cstdio>
 #include <deque>
-#include <limits>
+#include <string>
 #include <vector>
 
 #include <openvdb/math/Ray.h>

@@ -12,7 +12,6 @@
 // number of threads at once.
 #pragma once
 
-#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <type_traits>
@@ -22,6 +21,7 @@
 #include "celldda/ray.hpp"
 #include "celldda/tree/tree_queries.hpp"
 #include "celldda/tree/tree_view.hpp"
+#include "celldda/tree/view_support.hpp"
 #include "celldda/tree/zero_crossing.hpp"
 
 namespace celldda::nano {
@@ -67,36 +67,26 @@ class TreeView : public detail::ValueTypeOf<typename TreeT::BuildType, typename 
   /// A node of the tree: the root, an internal node or a leaf, by level.
   using Handle = const void*;
 
-  explicit TreeView(const TreeT& tree) : root_(tree.root()) {
+  explicit TreeView(const TreeT& tree) : root_(tree.root()), bounds_(RootT::ChildNodeType::TOTAL) {
     fill_log2<0>();
-    const std::int64_t edge = std::int64_t{1} << log2_[0];
     // The root's table, children and tiles alike; its iterators' getOrigin() returns nothing
     // in NanoVDB 32.4, so the tiles are read from the table itself.
     const auto* data = root_.data();
     for (std::uint32_t n = 0; n < root_.tileCount(); ++n) {
       const auto* tile = data->tile(n);
       if (!tile->isChild() && !tile->isActive()) continue;
-      const ::nanovdb::Coord origin = tile->origin();
-      for (int a = 0; a < 3; ++a) {
-        const std::int32_t top = static_cast<std::int32_t>(origin[a] + (edge - 1));
-        lo_[a] = has_bounds_ ? std::min(lo_[a], origin[a]) : origin[a];
-        hi_[a] = has_bounds_ ? std::max(hi_[a], top) : top;
-      }
-      has_bounds_ = true;
+      const ::nanovdb::Coord o = tile->origin();
+      bounds_.include(Index3{o[0], o[1], o[2]});
     }
   }
 
   unsigned block_log2(int k) const { return log2_[k]; }
   Handle root() const { return &root_; }
-
-  bool bounds(Index3& lo, Index3& hi) const {
-    lo = lo_;
-    hi = hi_;
-    return has_bounds_;
-  }
+  bool bounds(Index3& lo, Index3& hi) const { return bounds_.get(lo, hi); }
 
   tree::NodeState probe(int k, Handle parent, const Index3& origin, Handle& child) const {
-    return probe_from<0>(k, parent, ::nanovdb::Coord(origin[0], origin[1], origin[2]), child);
+    const ::nanovdb::Coord ijk(origin[0], origin[1], origin[2]);
+    return tree::at_level<depth>(k, [&](auto level) { return probe_at<decltype(level)::value>(parent, ijk, child); });
   }
 
   /// The value of what probe(k, parent, origin, ...) addresses when it is not a child: a
@@ -104,7 +94,8 @@ class TreeView : public detail::ValueTypeOf<typename TreeT::BuildType, typename 
   template <class V = typename TreeT::ValueType,
             std::enable_if_t<std::is_same_v<typename detail::ValueTypeOf<typename TreeT::BuildType, V>::Value, V>, int> = 0>
   V value(int k, Handle parent, const Index3& origin) const {
-    return value_from<0>(k, parent, ::nanovdb::Coord(origin[0], origin[1], origin[2]));
+    const ::nanovdb::Coord ijk(origin[0], origin[1], origin[2]);
+    return tree::at_level<depth>(k, [&](auto level) { return value_at<decltype(level)::value>(parent, ijk); });
   }
 
  private:
@@ -114,14 +105,6 @@ class TreeView : public detail::ValueTypeOf<typename TreeT::BuildType, typename 
       log2_[K] = BlockT<K>::TOTAL;
       fill_log2<K + 1>();
     }
-  }
-
-  template <int K>
-  tree::NodeState probe_from(int k, Handle parent, const ::nanovdb::Coord& ijk, Handle& child) const {
-    if constexpr (K < depth) {
-      if (k != K) return probe_from<K + 1>(k, parent, ijk, child);
-    }
-    return probe_at<K>(parent, ijk, child);
   }
 
   template <int K>
@@ -149,10 +132,7 @@ class TreeView : public detail::ValueTypeOf<typename TreeT::BuildType, typename 
   }
 
   template <int K>
-  typename TreeT::ValueType value_from(int k, Handle parent, const ::nanovdb::Coord& ijk) const {
-    if constexpr (K < depth) {
-      if (k != K) return value_from<K + 1>(k, parent, ijk);
-    }
+  typename TreeT::ValueType value_at(Handle parent, const ::nanovdb::Coord& ijk) const {
     if constexpr (K == depth) {  // a voxel of a leaf
       return static_cast<const BlockT<depth - 1>*>(parent)->getValue(ijk);
     } else if constexpr (K == 0) {  // a root tile, or the background where the table has none
@@ -166,9 +146,7 @@ class TreeView : public detail::ValueTypeOf<typename TreeT::BuildType, typename 
 
   const RootT& root_;
   std::array<unsigned, depth> log2_{};
-  Index3 lo_{};
-  Index3 hi_{};
-  bool has_bounds_ = false;
+  tree::BlockBounds bounds_;
 };
 
 /// The view of a grid's tree (the grid must outlive it).

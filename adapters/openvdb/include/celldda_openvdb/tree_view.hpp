@@ -10,7 +10,6 @@
 // any number of threads at once while nobody modifies the grid.
 #pragma once
 
-#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <type_traits>
@@ -20,6 +19,7 @@
 #include "celldda/ray.hpp"
 #include "celldda/tree/tree_queries.hpp"
 #include "celldda/tree/tree_view.hpp"
+#include "celldda/tree/view_support.hpp"
 #include "celldda/tree/zero_crossing.hpp"
 
 namespace celldda::vdb {
@@ -53,39 +53,28 @@ class TreeView : public detail::ValueTypeOf<typename TreeT::ValueType> {
   /// A node of the tree: the root, an internal node or a leaf, by level.
   using Handle = const void*;
 
-  explicit TreeView(const TreeT& tree) : root_(tree.root()) {
+  explicit TreeView(const TreeT& tree) : root_(tree.root()), bounds_(RootT::ChildNodeType::TOTAL) {
     fill_log2<0>();
-    const std::int64_t edge = std::int64_t{1} << log2_[0];
-    const auto include = [&](const ::openvdb::Coord& origin) {
-      for (int a = 0; a < 3; ++a) {
-        const std::int32_t top = static_cast<std::int32_t>(origin[a] + (edge - 1));
-        lo_[a] = has_bounds_ ? std::min(lo_[a], origin[a]) : origin[a];
-        hi_[a] = has_bounds_ ? std::max(hi_[a], top) : top;
-      }
-      has_bounds_ = true;
-    };
+    const auto include = [&](const ::openvdb::Coord& o) { bounds_.include(Index3{o[0], o[1], o[2]}); };
     for (auto child = root_.cbeginChildOn(); child; ++child) include(child->origin());
     for (auto tile = root_.cbeginValueOn(); tile; ++tile) include(tile.getCoord());
   }
 
   unsigned block_log2(int k) const { return log2_[k]; }
   Handle root() const { return &root_; }
-
-  bool bounds(Index3& lo, Index3& hi) const {
-    lo = lo_;
-    hi = hi_;
-    return has_bounds_;
-  }
+  bool bounds(Index3& lo, Index3& hi) const { return bounds_.get(lo, hi); }
 
   tree::NodeState probe(int k, Handle parent, const Index3& origin, Handle& child) const {
-    return probe_from<0>(k, parent, ::openvdb::Coord(origin[0], origin[1], origin[2]), child);
+    const ::openvdb::Coord xyz(origin[0], origin[1], origin[2]);
+    return tree::at_level<depth>(k, [&](auto level) { return probe_at<decltype(level)::value>(parent, xyz, child); });
   }
 
   /// The value of what probe(k, parent, origin, ...) addresses when it is not a child: a
   /// tile's value (the background for an absent root block) or a voxel's. Scalar trees only.
   template <class V = typename TreeT::ValueType, std::enable_if_t<tree::is_scalar_value_v<V>, int> = 0>
   V value(int k, Handle parent, const Index3& origin) const {
-    return value_from<0>(k, parent, ::openvdb::Coord(origin[0], origin[1], origin[2]));
+    const ::openvdb::Coord xyz(origin[0], origin[1], origin[2]);
+    return tree::at_level<depth>(k, [&](auto level) { return value_at<decltype(level)::value>(parent, xyz); });
   }
 
  private:
@@ -96,14 +85,6 @@ class TreeView : public detail::ValueTypeOf<typename TreeT::ValueType> {
       log2_[K] = NodeChain::template Get<depth - 1 - K>::TOTAL;
       fill_log2<K + 1>();
     }
-  }
-
-  template <int K>
-  tree::NodeState probe_from(int k, Handle parent, const ::openvdb::Coord& xyz, Handle& child) const {
-    if constexpr (K < depth) {
-      if (k != K) return probe_from<K + 1>(k, parent, xyz, child);
-    }
-    return probe_at<K>(parent, xyz, child);
   }
 
   template <int K>
@@ -132,10 +113,7 @@ class TreeView : public detail::ValueTypeOf<typename TreeT::ValueType> {
   }
 
   template <int K>
-  typename TreeT::ValueType value_from(int k, Handle parent, const ::openvdb::Coord& xyz) const {
-    if constexpr (K < depth) {
-      if (k != K) return value_from<K + 1>(k, parent, xyz);
-    }
+  typename TreeT::ValueType value_at(Handle parent, const ::openvdb::Coord& xyz) const {
     if constexpr (K == depth) {  // a voxel of a leaf
       using LeafT = typename NodeChain::template Get<0>;
       return static_cast<const LeafT*>(parent)->getValue(xyz);
@@ -150,9 +128,7 @@ class TreeView : public detail::ValueTypeOf<typename TreeT::ValueType> {
 
   const RootT& root_;
   std::array<unsigned, depth> log2_{};
-  Index3 lo_{};
-  Index3 hi_{};
-  bool has_bounds_ = false;
+  tree::BlockBounds bounds_;
 };
 
 /// The view of a grid's tree (the grid must outlive it).
