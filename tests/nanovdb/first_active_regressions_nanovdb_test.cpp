@@ -105,7 +105,7 @@ TEST(NanoVdbFirstActiveRegressions, Issue1500PinholeCamera) {
   for (int row = 0; row < 64; ++row)
     for (int column = 0; column < 64; ++column) {
       // The image plane through the origin, across the view direction, 32 voxels wide.
-      const float u = (column - 31.5f) / 2, v = (row - 31.5f) / 2;
+      const float u = (static_cast<float>(column) - 31.5f) / 2, v = (static_cast<float>(row) - 31.5f) / 2;
       const float target[3] = {u * 0.6f - v * 0.3f, -u * 0.8f - v * 0.2f, v * 0.9f};
       Ray<float> ray{{eye[0], eye[1], eye[2]},
                      {target[0] - eye[0], target[1] - eye[1], target[2] - eye[2]}, 0, 4};
@@ -133,7 +133,8 @@ TEST(NanoVdbFirstActiveRegressions, Issue2009GrazingAngles) {
     Ray<float> ray{};
     for (int c = 0; c < 3; ++c) {
       // Across the main axis a: on or just off a voxel face; along it: from outside the ball.
-      ray.origin[c] = c == a ? (sign(random) ? 30.0f : -30.0f) : lattice(random) + (fraction(random) < 0.5f ? tiny(random) : 0.0f);
+      ray.origin[c] = c == a ? (sign(random) ? 30.0f : -30.0f)
+                             : static_cast<float>(lattice(random)) + (fraction(random) < 0.5f ? tiny(random) : 0.0f);
       ray.direction[c] = c == a ? (ray.origin[c] > 0 ? -1.0f : 1.0f) : tiny(random);
     }
     ray.t0 = 0;
