@@ -27,4 +27,15 @@ inline ExactRay to_exact(const std::array<double, 8>& ray) {
   return exact;
 }
 
+/// The world ray through x = T + s u as the exact index-space ray u(t) = (o - T) / s + t d / s:
+/// the same t, so the same times.
+inline ExactRay to_index_space(ExactRay world, const std::array<double, 3>& translation,
+                               const std::array<double, 3>& scale) {
+  for (int a = 0; a < 3; ++a) {
+    world.origin[a] = (world.origin[a] - mpq_class(translation[a])) / mpq_class(scale[a]);
+    world.direction[a] /= mpq_class(scale[a]);
+  }
+  return world;
+}
+
 }  // namespace celldda::oracle

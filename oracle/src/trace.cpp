@@ -3,6 +3,7 @@
 // interval between them, then run-length encoding the samples, is the whole answer.
 // Zero-length entries fall out of the samples at the instants; no tie rule is coded.
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <utility>
@@ -105,6 +106,33 @@ Answer trace(const std::array<double, 8>& ray, Grid grid, std::size_t max_entrie
   return answer;
 }
 
+Answer trace_world(const std::array<double, 8>& ray, const WorldMap& map, Grid grid,
+                   std::size_t max_entries) {
+  if (grid.level > max_level) {
+    throw std::invalid_argument("celldda::oracle::trace_world: level above celldda::max_level");
+  }
+  for (int a = 0; a < 3; ++a) {
+    if (!(map.scale[a] != 0) || !std::isfinite(map.scale[a]) || !std::isfinite(map.translation[a]))
+      throw std::invalid_argument("celldda::oracle::trace_world: a zero or non-finite map");
+  }
+  Answer answer;
+  for (double value : ray) {
+    if (!std::isfinite(value)) {
+      answer.error = RayError::non_finite;
+      return answer;
+    }
+  }
+  const ExactRay index_ray = to_index_space(to_exact(ray), map.translation, map.scale);
+  answer.error = validate(ray, index_ray, grid.convention);
+  if (answer.error != RayError::none) return answer;
+
+  RunLengthList runs(max_entries);
+  sample_pieces(index_ray, grid, runs);
+  answer.entries = std::move(runs.entries());
+  answer.truncated = runs.truncated();
+  return answer;
+}
+
 namespace {
 
 ExactRay exact_line(const Line& line, const mpq_class& t_low, const mpq_class& t_high) {
@@ -112,6 +140,11 @@ ExactRay exact_line(const Line& line, const mpq_class& t_low, const mpq_class& t
   exact.t0 = t_low;
   exact.t1 = t_high;
   return exact;
+}
+
+ExactRay exact_line(const Line& line, const WorldMap& map, const mpq_class& t_low,
+                    const mpq_class& t_high) {
+  return to_index_space(exact_line(line, t_low, t_high), map.translation, map.scale);
 }
 
 }  // namespace
@@ -127,6 +160,28 @@ std::vector<ExactEntry> trace_exact_range(const Line& line, Grid grid, const mpq
 
 Index3 cell_at(const Line& line, Grid grid, const mpq_class& t) {
   return Membership(exact_line(line, t, t), grid).at(t);
+}
+
+}  // namespace celldda::oracle
+
+namespace celldda::oracle {
+
+std::vector<ExactEntry> trace_exact_range(const Line& line, const WorldMap& map, Grid grid,
+                                          const mpq_class& t_low, const mpq_class& t_high,
+                                          std::size_t max_entries, bool& truncated) {
+  RunLengthList runs(max_entries);
+  sample_pieces(exact_line(line, map, t_low, t_high), grid, runs);
+  truncated = runs.truncated();
+  return std::move(runs.entries());
+}
+
+Index3 cell_at(const Line& line, const WorldMap& map, Grid grid, const mpq_class& t) {
+  return Membership(exact_line(line, map, t, t), grid).at(t);
+}
+
+mpq_class index_coordinate(const Line& line, const WorldMap& map, int a, const mpq_class& t) {
+  const ExactRay index_ray = exact_line(line, map, t, t);
+  return index_ray.origin[a] + t * index_ray.direction[a];
 }
 
 }  // namespace celldda::oracle

@@ -28,14 +28,23 @@ bool voxel_indices_fit_int32(const ExactRay& ray, Convention convention) {
 
 }  // namespace
 
-RayError validate(const std::array<double, 8>& ray, Convention convention) {
+RayError validate(const std::array<double, 8>& ray, const ExactRay& index_ray,
+                  Convention convention) {
   for (double value : ray) {
     if (!std::isfinite(value)) return RayError::non_finite;
   }
   if (ray[3] == 0 && ray[4] == 0 && ray[5] == 0) return RayError::zero_direction;
   if (ray[6] > ray[7]) return RayError::reversed_range;
-  if (!voxel_indices_fit_int32(to_exact(ray), convention)) return RayError::index_out_of_range;
+  if (!voxel_indices_fit_int32(index_ray, convention)) return RayError::index_out_of_range;
   return RayError::none;
+}
+
+RayError validate(const std::array<double, 8>& ray, Convention convention) {
+  // to_exact() needs finite numbers: the checks before the index check come first.
+  for (double value : ray) {
+    if (!std::isfinite(value)) return RayError::non_finite;
+  }
+  return validate(ray, to_exact(ray), convention);
 }
 
 }  // namespace celldda::oracle

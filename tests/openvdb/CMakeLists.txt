@@ -8,3 +8,12 @@ target_link_libraries(celldda_openvdb_tests PRIVATE
   celldda::openvdb celldda_oracle_trees celldda_project_options GTest::gtest_main)
 target_include_directories(celldda_openvdb_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 gtest_discover_tests(celldda_openvdb_tests TEST_PREFIX "openvdb." DISCOVERY_MODE PRE_TEST)
+
+# World space through both adapters (contract section 10): needs NanoVDB's adapter too.
+if(TARGET celldda_nanovdb)
+  add_executable(celldda_world_adapter_tests world_openvdb_test.cpp)
+  target_link_libraries(celldda_world_adapter_tests PRIVATE
+    celldda::openvdb celldda::nanovdb celldda_oracle_trees celldda_project_options GTest::gtest_main)
+  target_include_directories(celldda_world_adapter_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  gtest_discover_tests(celldda_world_adapter_tests TEST_PREFIX "openvdb." DISCOVERY_MODE PRE_TEST)
+endif()

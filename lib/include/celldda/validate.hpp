@@ -26,14 +26,23 @@ constexpr double index_offset(Convention convention) {
   return convention == Convention::cell ? 0.5 : 0.0;
 }
 
-/// Checks a ray against contract section 2 and, when it is valid, fills `span`. The checks run
-/// in a fixed order, so each invalid ray has one reason: non-finite input, zero direction,
-/// t0 > t1, then an end index outside int32.
+/// What validate() asks of a ray's ends t0 and t1.
+enum class Ends : std::uint8_t {
+  located,  ///< finite, their voxels inside int32, and `span` filled: the flat traversal
+  finite,   ///< finite; `span` untouched: a caller that locates the ends on its own lattice
+  infinite, ///< not NaN, either may be infinite; `span` untouched: a tree traversal, which
+            ///< clips the ray to the tree's bounds itself
+};
+
+/// Checks a ray against contract section 2 and, with Ends::located, fills `span`. The checks
+/// run in a fixed order, so each invalid ray has one reason: non-finite input, zero direction,
+/// t0 > t1, then (Ends::located) an end index outside int32.
 template <class T>
 RayError validate(const Ray<T>& ray, Convention convention, VoxelSpan& span,
-                  exact::PathCounts& counts) {
+                  exact::PathCounts& counts, Ends ends = Ends::located) {
   static_assert(std::is_same_v<T, float> || std::is_same_v<T, double>, "T is float or double");
-  bool finite = std::isfinite(ray.t0) && std::isfinite(ray.t1);
+  bool finite = ends == Ends::infinite ? !std::isnan(ray.t0) && !std::isnan(ray.t1)
+                                       : std::isfinite(ray.t0) && std::isfinite(ray.t1);
   bool moving = false;
   for (int a = 0; a < 3; ++a) {
     finite = finite && std::isfinite(ray.origin[a]) && std::isfinite(ray.direction[a]);
@@ -45,6 +54,7 @@ RayError validate(const Ray<T>& ray, Convention convention, VoxelSpan& span,
   const double h = index_offset(convention);
   constexpr std::int64_t lowest = std::numeric_limits<std::int32_t>::min();
   constexpr std::int64_t highest = std::numeric_limits<std::int32_t>::max();
+  if (ends != Ends::located) return RayError::none;
   for (int a = 0; a < 3; ++a) {
     const double o = ray.origin[a], d = ray.direction[a];
     const exact::Located first = exact::locate(o, d, ray.t0, h, counts);

@@ -30,4 +30,32 @@ std::vector<ExactEntry> trace_exact_range(const Line& line, Grid grid,
 /// must fit int32.
 Index3 cell_at(const Line& line, Grid grid, const CGAL::Exact_rational& t);
 
+/// An axis-aligned map in the oracle's own terms (contract section 10): the world coordinate
+/// x_a = translation[a] + scale[a] * u_a of the index-space coordinate u_a, in exact rationals.
+/// A world line is traced as the exact rational index-space line u(t) = (o - T) / s + t d / s,
+/// so cell i's world box along axis a is bounded by T + s (i - h) and T + s (i + 1 - h)
+/// exactly; no scale may be zero.
+struct WorldMap {
+  std::array<double, 3> translation{0, 0, 0};
+  std::array<double, 3> scale{1, 1, 1};
+};
+
+/// trace() for a ray in world coordinates through `map`: the same rejections, in the same
+/// order, with the end voxels located in world space exactly.
+Answer trace_world(const std::array<double, 8>& ray, const WorldMap& map, Grid grid,
+                   std::size_t max_entries);
+
+/// trace_exact_range() for a world line through `map`.
+std::vector<ExactEntry> trace_exact_range(const Line& line, const WorldMap& map, Grid grid,
+                                          const CGAL::Exact_rational& t_low,
+                                          const CGAL::Exact_rational& t_high,
+                                          std::size_t max_entries, bool& truncated);
+
+/// cell_at() for a world line through `map`.
+Index3 cell_at(const Line& line, const WorldMap& map, Grid grid, const CGAL::Exact_rational& t);
+
+/// The exact index-space coordinate u_a of a world line's point at t.
+CGAL::Exact_rational index_coordinate(const Line& line, const WorldMap& map, int a,
+                                      const CGAL::Exact_rational& t);
+
 }  // namespace celldda::oracle

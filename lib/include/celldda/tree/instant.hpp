@@ -15,6 +15,7 @@
 #include "celldda/exact/location.hpp"
 #include "celldda/exact/path_counts.hpp"
 #include "celldda/exact/rounded_quotient.hpp"
+#include "celldda/exact_dda.hpp"
 #include "celldda/ray.hpp"
 #include "celldda/validate.hpp"
 
@@ -30,11 +31,31 @@ struct Instant {
 /// contract's floor), or the limit of the index just after or just before it.
 enum class Side : std::uint8_t { at, after, before };
 
-/// A ray's line in double (a float ray widened exactly) and its convention's offset h.
+/// A ray's line in double (a float ray widened exactly) and its convention's offset h: the
+/// index-space lattice of TreeDDA.
 struct Line {
   std::array<double, 3> origin{};
   std::array<double, 3> direction{};
   double h = 0;  ///< index = floor(x + h): 1/2 for cells, 0 for nodes
+
+  /// The flat iterator's crossings on this lattice.
+  template <class T>
+  using Crossings = ExactCrossings<T>;
+
+  template <class T>
+  ExactCrossings<T> crossings(const Ray<T>& ray) const {
+    return ExactCrossings<T>(ray);
+  }
+
+  /// The sign with which axis a's index moves along the ray.
+  int index_direction(int a) const {
+    return direction[a] > 0 ? 1 : direction[a] < 0 ? -1 : 0;
+  }
+
+  /// For an axis that does not move: whether its coordinate lies in [lower, upper).
+  bool stays_within(int a, double lower, double upper, exact::PathCounts&) const {
+    return lower <= origin[a] && origin[a] < upper;
+  }
 
   template <class T>
   static Line of(const Ray<T>& ray, Convention convention) {

@@ -33,28 +33,12 @@
 #include "celldda/exact_dda.hpp"
 #include "celldda/ray.hpp"
 #include "celldda/ray_error.hpp"
+#include "celldda/run_length_dda.hpp"
 #include "celldda/tree/instant.hpp"
 #include "celldda/tree/tree_view.hpp"
 #include "celldda/validate.hpp"
 
 namespace celldda::tree {
-
-/// Checks a ray for a tree traversal: finite origin and direction, a nonzero direction, t0 and
-/// t1 not NaN (either may be infinite) and t0 <= t1. The same reasons as validate().
-template <class T>
-RayError validate_tree_ray(const Ray<T>& ray) {
-  static_assert(std::is_same_v<T, float> || std::is_same_v<T, double>, "T is float or double");
-  bool finite = !std::isnan(ray.t0) && !std::isnan(ray.t1);
-  bool moving = false;
-  for (int a = 0; a < 3; ++a) {
-    finite = finite && std::isfinite(ray.origin[a]) && std::isfinite(ray.direction[a]);
-    moving = moving || ray.direction[a] != 0;
-  }
-  if (!finite) return RayError::non_finite;
-  if (!moving) return RayError::zero_direction;
-  if (ray.t0 > ray.t1) return RayError::reversed_range;
-  return RayError::none;
-}
 
 /// One hierarchical traversal of one ray through one tree view. Construct, then run() with a
 /// visitor that has
@@ -62,14 +46,25 @@ RayError validate_tree_ray(const Ray<T>& ray) {
 ///   bool active(const ActiveEntry<T>&)  every active voxel, or tile with Tiles::whole
 ///   bool gap()                          an inactive block or voxel was passed over
 /// called in increasing time.
-template <class T, class View>
+///
+/// LineT is the ray's line on the lattice: Line (index space, instant.hpp) or world::WorldLine
+/// (world space through an axis-aligned map, world/world_tree.hpp). Both give the exact
+/// instants' order, rounding and locations the walk needs, and the flat iterator's Crossings.
+/// The ray is checked as validate() does with Ends::infinite.
+template <class T, class View, class LineT = Line>
 class TreeDDA {
  public:
+  /// An index-space ray.
   TreeDDA(const View& view, const Ray<T>& ray, Convention convention, Tiles tiles)
-      : view_(view), ray_(ray), line_(Line::of(ray, convention)), convention_(convention),
-        tiles_(tiles) {
+      : TreeDDA(view, ray, convention, tiles, Line::of(ray, convention)) {}
+
+  /// A ray on the lattice `line`, made from this ray in this convention.
+  TreeDDA(const View& view, const Ray<T>& ray, Convention convention, Tiles tiles,
+          const LineT& line)
+      : view_(view), ray_(ray), line_(line), convention_(convention), tiles_(tiles) {
     static_assert(View::depth >= 1 && View::depth <= 31, "a tree has 1 to 31 levels of blocks");
-    error_ = validate_tree_ray(ray);
+    VoxelSpan unused;
+    error_ = validate(ray, convention, unused, counts_, Ends::infinite);
     constexpr T largest = std::numeric_limits<T>::max();
     if (ray_.t0 < -largest) ray_.t0 = -largest;
     if (ray_.t1 > largest) ray_.t1 = largest;
@@ -138,7 +133,7 @@ class TreeDDA {
   // One level's iterator over one entry (or the clipped ray), with a look-ahead entry: the
   // next entry's block tells which face the current one is left by, hence its exact end.
   struct Frame {
-    std::optional<ExactDDA<T>> dda;
+    std::optional<RunLengthDDA<T, typename LineT::template Crossings<T>>> dda;
     int k = 0;             // the view's level of the entries: depth for voxels
     Handle node{};         // the node that holds the entries
     bool all_active = false;  // voxels of an active tile
@@ -157,7 +152,7 @@ class TreeDDA {
     span.first = first;
     span.last = last;
     const Ray<T> restarted{ray_.origin, ray_.direction, t_enter, t_exit};
-    frame.dda.emplace(restarted, Grid{convention_, level_of(k)}, span, ExactCrossings<T>(restarted));
+    frame.dda.emplace(restarted, Grid{convention_, level_of(k)}, span, line_.crossings(restarted));
     frame.k = k;
     frame.node = node;
     frame.all_active = all_active;
@@ -202,29 +197,29 @@ class TreeDDA {
     if (!view_.bounds(lo, hi)) return false;
     bool start_closed = true, end_closed = true;
     for (int a = 0; a < 3; ++a) {
-      const double o = line_.origin[a], d = line_.direction[a];
-      // Voxels lo .. hi span [lo - h, hi + 1 - h): the lower face belongs to the box, the
-      // upper one does not. Both are exact doubles.
+      // Voxels lo .. hi span [lo - h, hi + 1 - h) in index space: the lower face belongs to
+      // the box, the upper one does not. Both are exact doubles.
       const double lower = static_cast<double>(lo[a]) - line_.h;
       const double upper = static_cast<double>(hi[a]) + 1 - line_.h;
-      if (d == 0) {
-        if (!(lower <= o && o < upper)) return false;
+      const int moving = line_.index_direction(a);
+      if (moving == 0) {
+        if (!line_.stays_within(a, lower, upper, counts_)) return false;
         continue;
       }
-      const Instant enter{a, d > 0 ? lower : upper}, leave{a, d > 0 ? upper : lower};
+      const Instant enter{a, moving > 0 ? lower : upper}, leave{a, moving > 0 ? upper : lower};
       const int later = compare(line_, enter, start, counts_);
       if (later > 0) {
         start = enter;
-        start_closed = d > 0;
+        start_closed = moving > 0;
       } else if (later == 0) {
-        start_closed = start_closed && d > 0;
+        start_closed = start_closed && moving > 0;
       }
       const int earlier = compare(line_, leave, end, counts_);
       if (earlier < 0) {
         end = leave;
-        end_closed = d < 0;
+        end_closed = moving < 0;
       } else if (earlier == 0) {
-        end_closed = end_closed && d < 0;
+        end_closed = end_closed && moving < 0;
       }
     }
     const int order = compare(line_, start, end, counts_);
@@ -236,7 +231,7 @@ class TreeDDA {
 
   const View& view_;
   Ray<T> ray_;
-  Line line_;
+  LineT line_;
   Convention convention_;
   Tiles tiles_;
   RayError error_ = RayError::none;

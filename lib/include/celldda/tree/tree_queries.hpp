@@ -1,12 +1,14 @@
 // The queries a renderer asks of a tree, each a thin visitor over TreeDDA (tree_dda.hpp), so
 // each has its times bit for bit from the flat exact level-0 traversal of the same ray (that
-// header's invariant). Each sink returns false to stop early; no query allocates.
+// header's invariant). Each sink returns false to stop early; no query allocates. The same
+// queries for world-space rays are in world/world_tree.hpp.
 #pragma once
 
 #include <optional>
 
 #include "celldda/ray.hpp"
 #include "celldda/ray_error.hpp"
+#include "celldda/tree/instant.hpp"
 #include "celldda/tree/tree_dda.hpp"
 #include "celldda/tree/tree_view.hpp"
 
@@ -31,10 +33,11 @@ struct Forward {
   bool gap() { return on_gap(); }
 };
 
-template <class T, class View, class OnActive, class OnNode, class OnGap>
-QueryResult run_query(const View& view, const Ray<T>& ray, Convention convention, Tiles tiles,
-                      OnActive on_active, OnNode on_node, OnGap on_gap) {
-  TreeDDA<T, View> dda(view, ray, convention, tiles);
+template <class T, class View, class LineT, class OnActive, class OnNode, class OnGap>
+QueryResult run_query(const View& view, const Ray<T>& ray, Convention convention,
+                      const LineT& line, Tiles tiles, OnActive on_active, OnNode on_node,
+                      OnGap on_gap) {
+  TreeDDA<T, View, LineT> dda(view, ray, convention, tiles, line);
   Forward<T, OnActive, OnNode, OnGap> visitor{on_active, on_node, on_gap};
   QueryResult result;
   result.error = dda.error();
@@ -42,26 +45,24 @@ QueryResult run_query(const View& view, const Ray<T>& ray, Convention convention
   return result;
 }
 
-}  // namespace detail
+// The queries on any lattice line (Line or world::WorldLine): the public functions below and
+// their world-space overloads forward here.
 
-/// Calls sink(const ActiveEntry<T>&) for every active voxel the ray passes, in order, with its
-/// exact enter and exit times; with Tiles::whole an active tile is one entry with its level.
-template <class T, class View, class Sink>
+template <class T, class View, class LineT, class Sink>
 QueryResult for_each_active(const View& view, const Ray<T>& ray, Convention convention,
-                            Tiles tiles, Sink&& sink) {
-  return detail::run_query(
-      view, ray, convention, tiles, [&](const ActiveEntry<T>& e) { return sink(e); },
+                            const LineT& line, Tiles tiles, Sink&& sink) {
+  return run_query(
+      view, ray, convention, line, tiles, [&](const ActiveEntry<T>& e) { return sink(e); },
       [](const NodeVisit<T>&) { return true; }, [] { return true; });
 }
 
-/// The first active voxel the ray passes and its entry time, or nothing (also for a rejected
-/// ray: `error` says so).
-template <class T, class View>
+template <class T, class View, class LineT>
 std::optional<ActiveEntry<T>> first_active(const View& view, const Ray<T>& ray,
-                                           Convention convention, RayError* error = nullptr) {
+                                           Convention convention, const LineT& line,
+                                           RayError* error) {
   std::optional<ActiveEntry<T>> first;
-  const QueryResult result =
-      for_each_active(view, ray, convention, Tiles::expanded, [&](const ActiveEntry<T>& e) {
+  const QueryResult result = detail::for_each_active(
+      view, ray, convention, line, Tiles::expanded, [&](const ActiveEntry<T>& e) {
         first = e;
         return false;
       });
@@ -69,20 +70,17 @@ std::optional<ActiveEntry<T>> first_active(const View& view, const Ray<T>& ray,
   return first;
 }
 
-/// Calls sink(const Span<T>&) for every maximal time interval the ray spends in active space,
-/// in order (tree_view.hpp's Span). A span is reported once the first inactive entry after it
-/// (or the end) is reached.
-template <class T, class View, class Sink>
+template <class T, class View, class LineT, class Sink>
 QueryResult for_each_span(const View& view, const Ray<T>& ray, Convention convention,
-                          Sink&& sink) {
+                          const LineT& line, Sink&& sink) {
   std::optional<Span<T>> open;
   const auto close = [&] {
     const bool go_on = !open || sink(static_cast<const Span<T>&>(*open));
     open.reset();
     return go_on;
   };
-  QueryResult result = detail::run_query(
-      view, ray, convention, Tiles::whole,
+  QueryResult result = run_query(
+      view, ray, convention, line, Tiles::whole,
       [&](const ActiveEntry<T>& e) {
         if (open) {
           open->t_exit = e.t_exit;
@@ -96,14 +94,47 @@ QueryResult for_each_span(const View& view, const Ray<T>& ray, Convention conven
   return result;
 }
 
+template <class T, class View, class LineT, class Sink>
+QueryResult for_each_node(const View& view, const Ray<T>& ray, Convention convention,
+                          const LineT& line, Sink&& sink) {
+  return run_query(
+      view, ray, convention, line, Tiles::whole, [](const ActiveEntry<T>&) { return true; },
+      [&](const NodeVisit<T>& v) { return sink(v); }, [] { return true; });
+}
+
+}  // namespace detail
+
+/// Calls sink(const ActiveEntry<T>&) for every active voxel the ray passes, in order, with its
+/// exact enter and exit times; with Tiles::whole an active tile is one entry with its level.
+template <class T, class View, class Sink>
+QueryResult for_each_active(const View& view, const Ray<T>& ray, Convention convention,
+                            Tiles tiles, Sink&& sink) {
+  return detail::for_each_active(view, ray, convention, Line::of(ray, convention), tiles, sink);
+}
+
+/// The first active voxel the ray passes and its entry time, or nothing (also for a rejected
+/// ray: `error` says so).
+template <class T, class View>
+std::optional<ActiveEntry<T>> first_active(const View& view, const Ray<T>& ray,
+                                           Convention convention, RayError* error = nullptr) {
+  return detail::first_active(view, ray, convention, Line::of(ray, convention), error);
+}
+
+/// Calls sink(const Span<T>&) for every maximal time interval the ray spends in active space,
+/// in order (tree_view.hpp's Span). A span is reported once the first inactive entry after it
+/// (or the end) is reached.
+template <class T, class View, class Sink>
+QueryResult for_each_span(const View& view, const Ray<T>& ray, Convention convention,
+                          Sink&& sink) {
+  return detail::for_each_span(view, ray, convention, Line::of(ray, convention), sink);
+}
+
 /// Calls sink(const NodeVisit<T>&) for every block the traversal examines at every tree level,
 /// in order: children it descends into, active tiles, and inactive or absent blocks it passes.
 template <class T, class View, class Sink>
 QueryResult for_each_node(const View& view, const Ray<T>& ray, Convention convention,
                           Sink&& sink) {
-  return detail::run_query(
-      view, ray, convention, Tiles::whole, [](const ActiveEntry<T>&) { return true; },
-      [&](const NodeVisit<T>& v) { return sink(v); }, [] { return true; });
+  return detail::for_each_node(view, ray, convention, Line::of(ray, convention), sink);
 }
 
 }  // namespace celldda::tree

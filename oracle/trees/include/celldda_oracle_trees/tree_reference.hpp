@@ -42,27 +42,33 @@ struct ExactNode {
   int state;          ///< 0 inactive, 1 active tile, 2 child (tree::NodeState's order)
 };
 
-/// The reference answers for one ray (a line and [t0, t1], both finite) through one tree.
+/// The reference answers for one ray (a line and [t0, t1], both finite) through one tree, in
+/// index space or, given a WorldMap, in world space (the line then in world coordinates, the
+/// oracle's exact index-space line (o - T) / s + t d / s traced).
 template <class TreeT>
 class TreeReference {
   using RootT = typename TreeT::RootNodeType;
   static constexpr int depth = static_cast<int>(RootT::LEVEL);
 
  public:
-  TreeReference(const TreeT& tree, const Line& line, double t0, double t1, Convention convention)
-      : tree_(tree), line_(line), t0_(t0), t1_(t1), convention_(convention),
+  TreeReference(const TreeT& tree, const Line& line, double t0, double t1, Convention convention,
+                const WorldMap& map = WorldMap{})
+      : tree_(tree), line_(line), map_(map), t0_(t0), t1_(t1), convention_(convention),
         h_(convention == Convention::cell ? Rational(1, 2) : Rational(0)) {
-    // A box around the segment's points, for a quick "cannot meet" test before the exact clip:
-    // fma(t, d, o) is within 2^-53 (|o| + |t d|) of the exact point, so a margin of
-    // 2^-50 (|o| + |t d|) plus one voxel holds every exact point of the segment.
     for (int a = 0; a < 3; ++a) {
-      const double o = line[a], d = line[3 + a];
+      origin_[a] = (Rational(line[a]) - Rational(map.translation[a])) / Rational(map.scale[a]);
+      direction_[a] = Rational(line[3 + a]) / Rational(map.scale[a]);
+    }
+    // A box around the segment's index-space points, for a quick "cannot meet" test before the
+    // exact clip: each end is exact, and its conversion to double is within 2^-52 of it
+    // relative, so a margin of 2^-50 of it plus one voxel holds every exact point.
+    for (int a = 0; a < 3; ++a) {
       double ends[2];
       double margin = 1;
       for (int i = 0; i < 2; ++i) {
-        const double t = i == 0 ? t0 : t1;
-        ends[i] = std::fma(t, d, o);
-        margin += (std::fabs(o) + std::fabs(t * d)) * 0x1p-50;
+        const Rational& t = i == 0 ? t0_ : t1_;
+        ends[i] = CGAL::to_double(origin_[a] + t * direction_[a]);
+        margin += std::fabs(ends[i]) * 0x1p-50;
       }
       reach_lo_[a] = std::min(ends[0], ends[1]) - margin;
       reach_hi_[a] = std::max(ends[0], ends[1]) + margin;
@@ -95,7 +101,7 @@ class TreeReference {
     for (std::size_t i = 0; i < active.size(); ++i) {
       const ExactEntry& e = active[i];
       if (i > 0 && list.back().t_exit == e.t_enter) {
-        const Index3 between = cell_at(line_, {convention_, 0}, e.t_enter);
+        const Index3 between = cell_at(line_, map_, {convention_, 0}, e.t_enter);
         if (between == active[i - 1].ijk || between == e.ijk) {
           list.back().t_exit = e.t_exit;
           continue;
@@ -168,7 +174,8 @@ class TreeReference {
     Rational low = t0_, high = t1_;
     std::array<Rational, 3> lower, upper;
     for (int a = 0; a < 3; ++a) {
-      const Rational o = line_[a], d = line_[3 + a];
+      const Rational& o = origin_[a];
+      const Rational& d = direction_[a];
       lower[a] = Rational(box.min()[a]) - h_;
       upper[a] = Rational(box.max()[a]) + 1 - h_;
       if (d == 0) {
@@ -183,13 +190,13 @@ class TreeReference {
     if (low > high) return {};
     const auto inside_at = [&](const Rational& t) {
       for (int a = 0; a < 3; ++a) {
-        const Rational x = Rational(line_[a]) + t * Rational(line_[3 + a]);
+        const Rational x = origin_[a] + t * direction_[a];
         if (!(lower[a] <= x && x < upper[a])) return false;
       }
       return true;
     };
     bool cut = false;
-    std::vector<ExactEntry> traced = trace_exact_range(line_, {convention_, level}, low, high, cap, cut);
+    std::vector<ExactEntry> traced = trace_exact_range(line_, map_, {convention_, level}, low, high, cap, cut);
     if (truncated != nullptr) *truncated = cut;
     if (!traced.empty() && !cut && !inside_at(high)) traced.pop_back();
     if (!traced.empty() && !inside_at(low)) traced.erase(traced.begin());
@@ -215,6 +222,9 @@ class TreeReference {
 
   const TreeT& tree_;
   Line line_;
+  WorldMap map_;
+  std::array<Rational, 3> origin_;     // the exact index-space line
+  std::array<Rational, 3> direction_;
   Rational t0_;
   Rational t1_;
   Convention convention_;
