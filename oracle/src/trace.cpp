@@ -162,10 +162,6 @@ Index3 cell_at(const Line& line, Grid grid, const mpq_class& t) {
   return Membership(exact_line(line, t, t), grid).at(t);
 }
 
-}  // namespace celldda::oracle
-
-namespace celldda::oracle {
-
 std::vector<ExactEntry> trace_exact_range(const Line& line, const WorldMap& map, Grid grid,
                                           const mpq_class& t_low, const mpq_class& t_high,
                                           std::size_t max_entries, bool& truncated) {
@@ -177,11 +173,6 @@ std::vector<ExactEntry> trace_exact_range(const Line& line, const WorldMap& map,
 
 Index3 cell_at(const Line& line, const WorldMap& map, Grid grid, const mpq_class& t) {
   return Membership(exact_line(line, map, t, t), grid).at(t);
-}
-
-mpq_class index_coordinate(const Line& line, const WorldMap& map, int a, const mpq_class& t) {
-  const ExactRay index_ray = exact_line(line, map, t, t);
-  return index_ray.origin[a] + t * index_ray.direction[a];
 }
 
 }  // namespace celldda::oracle

@@ -27,6 +27,7 @@
 #include "support/openvdb_tree_from_recipe.hpp"
 #include "support/random_tree.hpp"
 #include "support/trace_list.hpp"
+#include "world/world_support.hpp"
 
 namespace celldda {
 namespace {
@@ -45,16 +46,6 @@ openvdb::FloatGrid::Ptr random_grid(std::mt19937_64& random, testing::TreeRecipe
   });
   return openvdb::FloatGrid::create(
       std::make_shared<openvdb::FloatTree>(testing::openvdb_tree_from<openvdb::FloatTree>(recipe)));
-}
-
-template <class T>
-Ray<T> to_world(const Ray<T>& index, const world::AxisMap& map) {
-  Ray<T> ray = index;
-  for (int a = 0; a < 3; ++a) {
-    ray.origin[a] = static_cast<T>(map.translation()[a] + map.scale()[a] * double(index.origin[a]));
-    ray.direction[a] = static_cast<T>(map.scale()[a] * double(index.direction[a]));
-  }
-  return ray;
 }
 
 template <class T, class View>
@@ -124,9 +115,9 @@ TEST(OpenVdbWorld, ScaleTranslateMapGridAgainstTheReference) {
     }
     for (int i = 0; i < 40; ++i)
       for (Convention convention : {Convention::cell, Convention::node}) {
-        check_world_ray(*grid, world.map, to_world(testing::aimed_ray<double>(random, recipe, 3), world.map),
+        check_world_ray(*grid, world.map, testing::to_world(testing::aimed_ray<double>(random, recipe, 3), world.map),
                         convention, active_met);
-        check_world_ray(*grid, world.map, to_world(testing::aimed_ray<float>(random, recipe, 3), world.map),
+        check_world_ray(*grid, world.map, testing::to_world(testing::aimed_ray<float>(random, recipe, 3), world.map),
                         convention, active_met);
         rays += 2;
         if (HasFailure()) return;
@@ -247,7 +238,7 @@ TEST(NanoVdbWorld, ConvertedGridHasTheSameMapAndAnswers) {
   std::uint64_t active = 0;
   for (int i = 0; i < 80; ++i)
     for (Convention convention : {Convention::cell, Convention::node}) {
-      const Ray<float> ray = to_world(testing::aimed_ray<float>(random, recipe, 3), open_world.map);
+      const Ray<float> ray = testing::to_world(testing::aimed_ray<float>(random, recipe, 3), open_world.map);
       const auto from_open = world_active(open_view, open_world.map, ray, convention);
       const auto from_nano = world_active(nano_view, nano_world.map, ray, convention);
       ASSERT_EQ(from_open.size(), from_nano.size()) << testing::ray_text(ray);

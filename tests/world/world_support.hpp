@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <random>
 #include <string>
 #include <vector>
@@ -65,6 +66,17 @@ Ray<T> random_world_ray(std::mt19937_64& random, const world::AxisMap& map) {
   if (lattice && pick(random) < 2) {  // integer times: on the boundaries when the origin is T
     ray.t0 = T(0);
     ray.t1 = T(3);
+  }
+  return ray;
+}
+
+/// An index-space ray carried to world space: origin T + s o and direction s d, rounded.
+template <class T>
+Ray<T> to_world(const Ray<T>& index, const world::AxisMap& map) {
+  Ray<T> ray = index;
+  for (int a = 0; a < 3; ++a) {
+    ray.origin[a] = static_cast<T>(map.translation()[a] + map.scale()[a] * double(index.origin[a]));
+    ray.direction[a] = static_cast<T>(map.scale()[a] * double(index.direction[a]));
   }
   return ray;
 }

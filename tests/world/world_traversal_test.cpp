@@ -98,8 +98,9 @@ TEST(WorldTraversal, IdentityMapGivesTheIndexSpaceList) {
 
 // s = 0.1, T = 0.3: no world boundary T + s m is a double, and the index-space ray that
 // OpenVDB's map gives ((o - T) (1 / s), d (1 / s), rounded) is not the world ray. Among seeded
-// rays, some must get another list from the naive transform (another time or cell), while the
-// exact world path matches the oracle on every one of them.
+// double rays, some must get another list from the naive transform (another time or cell),
+// while the exact world path matches the oracle on every one of them. (Float rays rarely show
+// it: the naive transform's errors, near 2^-53 relative, are mostly below float's rounding.)
 template <class T>
 void check_naive_transform_differs(std::uint64_t seed) {
   std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
@@ -128,15 +129,14 @@ void check_naive_transform_differs(std::uint64_t seed) {
 
 TEST(WorldTraversal, NaiveTransformToIndexSpaceDiffersWhereTheExactPathDoesNot) {
   check_naive_transform_differs<double>(5);
-  check_naive_transform_differs<float>(6);
 }
 
 // One such ray by hand: the world plane x = 0.3 + 0.1 * 2.5 (cell 3's lower face, u = 2.5,
 // with the doubles 0.3 and 0.1) is no double. The ray starts at the double 0.55, whose exact u
-// is 2.5 + 4.2e-16, just inside cell 3, and moves down: the exact list leaves cell 3 at
-// t = 4.2e-17. The naive index coordinate (0.55 - 0.3) * (1 / 0.1) rounds to 2.5, on the face:
-// the naive list leaves cell 3 at t = 0 (a zero-length entry).
-TEST(WorldTraversal, StartOnANonRepresentableBoundary) {
+// is 2.5 + 4.16e-16, inside cell 3, and moves down at speed 1: the exact list leaves cell 3 at
+// t = 3 * 2^-56 (4.16e-17). The naive index coordinate (0.55 - 0.3) * (1 / 0.1) rounds to
+// 2.5 + 2^-51, and the naive list leaves cell 3 at 2^-54 (4.44e-17): wrong in its first digit.
+TEST(WorldTraversal, StartNearANonRepresentableBoundary) {
   const world::AxisMap map = axis_map({0.3, 0.3, 0.3}, {0.1, 0.1, 0.1});
   const Ray<double> ray{{0.55, 0.31, 0.32}, {-1, 0, 0}, 0, 0.25};
   const Grid grid{Convention::cell, 0};
@@ -147,9 +147,9 @@ TEST(WorldTraversal, StartOnANonRepresentableBoundary) {
   ASSERT_FALSE(exact.entries.empty());
   ASSERT_FALSE(naive.entries.empty());
   EXPECT_EQ(exact.entries[0].ijk, (Index3{3, 0, 0}));
-  EXPECT_GT(exact.entries[0].t_exit, 0.0);
+  EXPECT_EQ(exact.entries[0].t_exit, 3 * 0x1p-56);
   EXPECT_EQ(naive.entries[0].ijk, (Index3{3, 0, 0}));
-  EXPECT_EQ(naive.entries[0].t_exit, 0.0);
+  EXPECT_EQ(naive.entries[0].t_exit, 0x1p-54);
 }
 
 // Ties: from the origin T along s (1, 1, 1), s (1, 2, -1), ... every boundary at integer u is

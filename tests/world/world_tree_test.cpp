@@ -31,17 +31,6 @@ testing::SetTree<3> build(const testing::TreeRecipe& recipe) {
   return tree;
 }
 
-// An index-space ray carried to world space: origin T + s o and direction s d, rounded.
-template <class T>
-Ray<T> to_world(const Ray<T>& index, const world::AxisMap& map) {
-  Ray<T> ray = index;
-  for (int a = 0; a < 3; ++a) {
-    ray.origin[a] = static_cast<T>(map.translation()[a] + map.scale()[a] * double(index.origin[a]));
-    ray.direction[a] = static_cast<T>(map.scale()[a] * double(index.direction[a]));
-  }
-  return ray;
-}
-
 template <class T>
 std::vector<Entry<T>> active_of(const testing::SetTree<3>& tree, const std::vector<Entry<T>>& flat) {
   std::vector<Entry<T>> list;
@@ -127,9 +116,9 @@ TEST(WorldTree, QueriesAreTheFlatWorldTraversalFiltered) {
     for (int i = 0; i < 30; ++i) {
       const world::AxisMap map = testing::random_map(random);
       for (Convention convention : {Convention::cell, Convention::node}) {
-        checked += check(tree, map, to_world(testing::aimed_ray<double>(random, recipe, 3), map),
+        checked += check(tree, map, testing::to_world(testing::aimed_ray<double>(random, recipe, 3), map),
                          convention, active_met);
-        checked += check(tree, map, to_world(testing::aimed_ray<float>(random, recipe, 3), map),
+        checked += check(tree, map, testing::to_world(testing::aimed_ray<float>(random, recipe, 3), map),
                          convention, active_met);
         // From T along s times small integers: ties in world space inside the tree.
         Ray<double> tie = testing::random_world_ray<double>(random, map);

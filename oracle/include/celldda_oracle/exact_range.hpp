@@ -54,8 +54,4 @@ std::vector<ExactEntry> trace_exact_range(const Line& line, const WorldMap& map,
 /// cell_at() for a world line through `map`.
 Index3 cell_at(const Line& line, const WorldMap& map, Grid grid, const CGAL::Exact_rational& t);
 
-/// The exact index-space coordinate u_a of a world line's point at t.
-CGAL::Exact_rational index_coordinate(const Line& line, const WorldMap& map, int a,
-                                      const CGAL::Exact_rational& t);
-
 }  // namespace celldda::oracle

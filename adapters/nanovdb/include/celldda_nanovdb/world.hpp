@@ -41,15 +41,15 @@ inline World world_of(const ::nanovdb::Map& map) {
 }
 
 /// world_of() of a grid's map.
-template <class BuildT>
-World world_of(const ::nanovdb::NanoGrid<BuildT>& grid) {
+template <class TreeT>
+World world_of(const ::nanovdb::Grid<TreeT>& grid) {
   return world_of(grid.map());
 }
 
 /// The index-space ray of a world ray through a grid's linear map, as NanoVDB computes it (the
 /// header's formula); false, `index` untouched, for a tapered one.
-template <class BuildT, class T>
-bool index_ray(const ::nanovdb::NanoGrid<BuildT>& grid, const Ray<T>& world_ray, Ray<T>& index) {
+template <class TreeT, class T>
+bool index_ray(const ::nanovdb::Grid<TreeT>& grid, const Ray<T>& world_ray, Ray<T>& index) {
   if (grid.map().mTaperD != 1.0) return false;
   const auto vec = [](const std::array<T, 3>& v) { return ::nanovdb::Vec3d(v[0], v[1], v[2]); };
   const ::nanovdb::Vec3d origin = grid.worldToIndex(vec(world_ray.origin));

@@ -33,8 +33,8 @@ struct WorldLine {
   AxisMap map;
 
   template <class T>
-  static WorldLine of(const Ray<T>& ray, Convention convention, const AxisMap& map) {
-    return {axes_of(ray, map), index_offset(convention), map};
+  static WorldLine of(const Ray<T>& ray, Convention convention, const AxisMap& lattice) {
+    return {axes_of(ray, lattice), index_offset(convention), lattice};
   }
 
   /// The flat iterator's crossings on this lattice.

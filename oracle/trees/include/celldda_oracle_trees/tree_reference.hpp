@@ -67,7 +67,7 @@ class TreeReference {
       double margin = 1;
       for (int i = 0; i < 2; ++i) {
         const Rational& t = i == 0 ? t0_ : t1_;
-        ends[i] = CGAL::to_double(origin_[a] + t * direction_[a]);
+        ends[i] = CGAL::to_double(Rational(origin_[a] + t * direction_[a]));
         margin += std::fabs(ends[i]) * 0x1p-50;
       }
       reach_lo_[a] = std::min(ends[0], ends[1]) - margin;
