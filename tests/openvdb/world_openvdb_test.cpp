@@ -1,6 +1,7 @@
 // World space through the adapters (contract section 10): a FloatGrid with an anisotropic
-// ScaleTranslateMap answers world rays exactly (against the oracle's tree reference, which maps
-// the world line to index space in exact rationals itself); every axis-aligned OpenVDB map type
+// ScaleTranslateMap answers world rays exactly (against the oracle's own world traversal, which
+// maps the world line to index space in exact rationals itself, filtered by OpenVDB's
+// isValueOn); every axis-aligned OpenVDB map type
 // gives its exact AxisMap; a rotated (affine) grid gives index_ray(), OpenVDB's own
 // worldToIndex, and the index-space answers of that ray; a frustum grid is refused. The NanoVDB
 // copy (openToNanoVDB) has the same map and the same world answers, bit for bit.
@@ -61,27 +62,39 @@ std::vector<ActiveEntry<T>> world_active(const View& view, const world::AxisMap&
   return list;
 }
 
-// The world queries of one ray against the reference: active voxels, first active, spans.
+// The world queries of one ray against the brute force: the oracle's own world traversal of
+// the whole ray (exact rationals, oracle::trace_world) filtered by OpenVDB's isValueOn; spans
+// derived from that list by the tree reference's rule.
 template <class T>
 void check_world_ray(const openvdb::FloatGrid& grid, const world::AxisMap& map, const Ray<T>& ray,
                      Convention convention, std::uint64_t& active_met) {
   const std::string what = (convention == Convention::cell ? "cell " : "node ") + testing::ray_text(ray);
   const vdb::TreeView<openvdb::FloatTree> view(grid.tree());
   const oracle::WorldMap omap{map.translation(), map.scale()};
-  const TreeReference<openvdb::FloatTree> reference(
-      grid.tree(), {ray.origin[0], ray.origin[1], ray.origin[2], ray.direction[0], ray.direction[1], ray.direction[2]},
-      ray.t0, ray.t1, convention, omap);
-  const auto want = reference.active_voxels();
+  const oracle::Answer flat = oracle::trace_world(testing::numbers(ray), omap, Grid{convention, 0}, 1u << 20);
+  ASSERT_EQ(flat.error, RayError::none) << what;
+  ASSERT_FALSE(flat.truncated) << what;
+  std::vector<oracle::ExactEntry> want;
+  for (const oracle::ExactEntry& e : flat.entries)
+    if (grid.tree().isValueOn(openvdb::Coord(e.ijk[0], e.ijk[1], e.ijk[2]))) want.push_back(e);
   const auto got = world_active(view, map, ray, convention);
   ASSERT_EQ(got.size(), want.size()) << what;
   for (std::size_t i = 0; i < got.size(); ++i)
     ASSERT_TRUE(got[i].ijk == want[i].ijk && got[i].t_enter == rounded<T>(want[i].t_enter) &&
                 got[i].t_exit == rounded<T>(want[i].t_exit))
-        << what << " entry " << i;
+        << what << " entry " << i << ": got " << got[i].ijk[0] << " " << got[i].ijk[1] << " "
+        << got[i].ijk[2] << " " << got[i].t_enter << " " << got[i].t_exit << ", want "
+        << want[i].ijk[0] << " " << want[i].ijk[1] << " " << want[i].ijk[2] << " "
+        << rounded<T>(want[i].t_enter) << " " << rounded<T>(want[i].t_exit);
   active_met += got.size();
   const auto first = tree::first_active(view, map, ray, convention);
   ASSERT_EQ(first.has_value(), !want.empty()) << what;
-  if (first) EXPECT_EQ(first->t_enter, rounded<T>(want.front().t_enter)) << what;
+  if (first) {
+    EXPECT_EQ(first->t_enter, rounded<T>(want.front().t_enter)) << what;
+  }
+  const TreeReference<openvdb::FloatTree> reference(
+      grid.tree(), {ray.origin[0], ray.origin[1], ray.origin[2], ray.direction[0], ray.direction[1], ray.direction[2]},
+      ray.t0, ray.t1, convention, omap);
   const auto want_spans = reference.spans(want);
   std::vector<Span<T>> spans;
   tree::for_each_span(view, map, ray, convention, [&](const Span<T>& s) {
@@ -95,7 +108,7 @@ void check_world_ray(const openvdb::FloatGrid& grid, const world::AxisMap& map, 
         << what << " span " << i;
 }
 
-TEST(OpenVdbWorld, ScaleTranslateMapGridAgainstTheReference) {
+TEST(OpenVdbWorld, ScaleTranslateMapGridAgainstTheBruteForce) {
   const std::uint64_t seed = 31337;
   std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
   std::mt19937_64 random(seed);
@@ -109,10 +122,6 @@ TEST(OpenVdbWorld, ScaleTranslateMapGridAgainstTheReference) {
         std::make_shared<math::ScaleTranslateMap>(scale, translation)));
     const vdb::World world = vdb::world_of(*grid);
     ASSERT_EQ(world.error, world::MapError::none);
-    for (int a = 0; a < 3; ++a) {
-      EXPECT_EQ(world.map.scale()[a], scale[a]);
-      EXPECT_EQ(world.map.translation()[a], translation[a]);
-    }
     for (int i = 0; i < 40; ++i)
       for (Convention convention : {Convention::cell, Convention::node}) {
         check_world_ray(*grid, world.map, testing::to_world(testing::aimed_ray<double>(random, recipe, 3), world.map),
@@ -130,7 +139,6 @@ TEST(OpenVdbWorld, ScaleTranslateMapGridAgainstTheReference) {
 TEST(OpenVdbWorld, EveryAxisAlignedMapTypeGivesItsExactMap) {
   struct Case {
     math::MapBase::Ptr map;
-    std::array<double, 3> scale, translation;
   };
   const math::Vec3d s(0.1, 0.25, 3), t(0.3, -1, 7);
   math::Mat4d diagonal = math::Mat4d::identity();
@@ -139,21 +147,29 @@ TEST(OpenVdbWorld, EveryAxisAlignedMapTypeGivesItsExactMap) {
     diagonal(3, a) = t[a];
   }
   const std::vector<Case> cases{
-      {std::make_shared<math::ScaleMap>(s), {0.1, 0.25, 3}, {0, 0, 0}},
-      {std::make_shared<math::UniformScaleMap>(0.1), {0.1, 0.1, 0.1}, {0, 0, 0}},
-      {std::make_shared<math::ScaleTranslateMap>(s, t), {0.1, 0.25, 3}, {0.3, -1, 7}},
-      {std::make_shared<math::UniformScaleTranslateMap>(0.1, t), {0.1, 0.1, 0.1}, {0.3, -1, 7}},
-      {std::make_shared<math::TranslationMap>(t), {1, 1, 1}, {0.3, -1, 7}},
-      {std::make_shared<math::AffineMap>(diagonal), {0.1, 0.25, 3}, {0.3, -1, 7}},
+      {std::make_shared<math::ScaleMap>(s)},
+      {std::make_shared<math::UniformScaleMap>(0.1)},
+      {std::make_shared<math::ScaleTranslateMap>(s, t)},
+      {std::make_shared<math::UniformScaleTranslateMap>(0.1, t)},
+      {std::make_shared<math::TranslationMap>(t)},
+      {std::make_shared<math::AffineMap>(diagonal)},
   };
   for (const Case& c : cases) {
-    const vdb::World world = vdb::world_of(math::Transform(c.map));
+    // Transform's constructor may simplify the map (through its affine matrix, which rounds a
+    // translated scale): the map a grid holds is the transform's, read here from its own
+    // affine matrix, x' = x m[0][0] + m[3][0] per axis.
+    const math::Transform transform(c.map);
+    const math::Mat4d m = transform.baseMap()->getAffineMap()->getMat4();
+    const vdb::World world = vdb::world_of(transform);
     ASSERT_EQ(world.error, world::MapError::none) << c.map->type();
-    EXPECT_EQ(world.map.scale(), c.scale) << c.map->type();
-    EXPECT_EQ(world.map.translation(), c.translation) << c.map->type();
+    for (int a = 0; a < 3; ++a) {
+      EXPECT_EQ(world.map.scale()[a], m(a, a)) << c.map->type();
+      EXPECT_EQ(world.map.translation()[a], m(3, a)) << c.map->type();
+    }
   }
-  // A scale outside the validated range is refused with its reason.
-  const vdb::World tiny = vdb::world_of(math::Transform(std::make_shared<math::ScaleMap>(math::Vec3d(1, 1e-200, 1))));
+  // A scale OpenVDB takes but outside the validated range is refused with its reason.
+  const vdb::World tiny = vdb::world_of(
+      math::Transform(std::make_shared<math::ScaleMap>(math::Vec3d(1e150, 1e-150, 1))));
   EXPECT_EQ(tiny.error, world::MapError::scale_out_of_range);
 }
 

@@ -135,7 +135,8 @@ TEST(WorldTraversal, NaiveTransformToIndexSpaceDiffersWhereTheExactPathDoesNot) 
 // with the doubles 0.3 and 0.1) is no double. The ray starts at the double 0.55, whose exact u
 // is 2.5 + 4.16e-16, inside cell 3, and moves down at speed 1: the exact list leaves cell 3 at
 // t = 3 * 2^-56 (4.16e-17). The naive index coordinate (0.55 - 0.3) * (1 / 0.1) rounds to
-// 2.5 + 2^-51, and the naive list leaves cell 3 at 2^-54 (4.44e-17): wrong in its first digit.
+// 2.5 + 2^-51, and the naive list, at speed 10 in index space, leaves cell 3 at the double
+// nearest 2^-51 / 10 (4.44e-17): wrong in its first digit.
 TEST(WorldTraversal, StartNearANonRepresentableBoundary) {
   const world::AxisMap map = axis_map({0.3, 0.3, 0.3}, {0.1, 0.1, 0.1});
   const Ray<double> ray{{0.55, 0.31, 0.32}, {-1, 0, 0}, 0, 0.25};
@@ -149,7 +150,7 @@ TEST(WorldTraversal, StartNearANonRepresentableBoundary) {
   EXPECT_EQ(exact.entries[0].ijk, (Index3{3, 0, 0}));
   EXPECT_EQ(exact.entries[0].t_exit, 3 * 0x1p-56);
   EXPECT_EQ(naive.entries[0].ijk, (Index3{3, 0, 0}));
-  EXPECT_EQ(naive.entries[0].t_exit, 0x1p-54);
+  EXPECT_EQ(naive.entries[0].t_exit, 0x1p-51 / 10);
 }
 
 // Ties: from the origin T along s (1, 1, 1), s (1, 2, -1), ... every boundary at integer u is
