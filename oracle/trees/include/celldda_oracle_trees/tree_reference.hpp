@@ -20,7 +20,6 @@
 #include <openvdb/openvdb.h>
 
 #include "celldda/ray.hpp"
-#include "celldda_oracle/box_range.hpp"
 #include "celldda_oracle/exact_range.hpp"
 #include "celldda_oracle/oracle.hpp"
 #include "celldda_oracle/rounding.hpp"
@@ -57,26 +56,33 @@ struct ExactCrossing {
   Value before_value{};
 };
 
-/// The reference answers for one ray (a line and [t0, t1], both finite) through one tree.
+/// The reference answers for one ray (a line and [t0, t1], both finite) through one tree, in
+/// index space or, given a WorldMap, in world space (the line then in world coordinates, the
+/// oracle's exact index-space line (o - T) / s + t d / s traced).
 template <class TreeT>
 class TreeReference {
   using RootT = typename TreeT::RootNodeType;
   static constexpr int depth = static_cast<int>(RootT::LEVEL);
 
  public:
-  TreeReference(const TreeT& tree, const Line& line, double t0, double t1, Convention convention)
-      : tree_(tree), line_(line), t0_(t0), t1_(t1), convention_(convention) {
-    // A box around the segment's points, for a quick "cannot meet" test before the exact clip:
-    // fma(t, d, o) is within 2^-53 (|o| + |t d|) of the exact point, so a margin of
-    // 2^-50 (|o| + |t d|) plus one voxel holds every exact point of the segment.
+  TreeReference(const TreeT& tree, const Line& line, double t0, double t1, Convention convention,
+                const WorldMap& map = WorldMap{})
+      : tree_(tree), line_(line), map_(map), t0_(t0), t1_(t1), convention_(convention),
+        h_(convention == Convention::cell ? Rational(1, 2) : Rational(0)) {
     for (int a = 0; a < 3; ++a) {
-      const double o = line[a], d = line[3 + a];
+      origin_[a] = (Rational(line[a]) - Rational(map.translation[a])) / Rational(map.scale[a]);
+      direction_[a] = Rational(line[3 + a]) / Rational(map.scale[a]);
+    }
+    // A box around the segment's index-space points, for a quick "cannot meet" test before the
+    // exact clip: each end is exact, and its conversion to double is within 2^-52 of it
+    // relative, so a margin of 2^-50 of it plus one voxel holds every exact point.
+    for (int a = 0; a < 3; ++a) {
       double ends[2];
       double margin = 1;
       for (int i = 0; i < 2; ++i) {
-        const double t = i == 0 ? t0 : t1;
-        ends[i] = std::fma(t, d, o);
-        margin += (std::fabs(o) + std::fabs(t * d)) * 0x1p-50;
+        const Rational& t = i == 0 ? t0_ : t1_;
+        ends[i] = CGAL::to_double(Rational(origin_[a] + t * direction_[a]));
+        margin += std::fabs(ends[i]) * 0x1p-50;
       }
       reach_lo_[a] = std::min(ends[0], ends[1]) - margin;
       reach_hi_[a] = std::max(ends[0], ends[1]) + margin;
@@ -109,7 +115,7 @@ class TreeReference {
     for (std::size_t i = 0; i < active.size(); ++i) {
       const ExactEntry& e = active[i];
       if (i > 0 && list.back().t_exit == e.t_enter) {
-        const Index3 between = cell_at(line_, {convention_, 0}, e.t_enter);
+        const Index3 between = cell_at(line_, map_, {convention_, 0}, e.t_enter);
         if (between == active[i - 1].ijk || between == e.ijk) {
           list.back().t_exit = e.t_exit;
           continue;
@@ -211,15 +217,43 @@ class TreeReference {
     }
   }
 
-  // The oracle's list at block level `level` over the exact times the ray is in `box`
-  // (box_range.hpp), after a quick test that the segment cannot meet it.
+  // The oracle's list at block level `level` over the exact times the ray is in `box` (clipped
+  // here in rationals, in index space or through the world map), after a quick test that the
+  // segment cannot meet it.
   std::vector<ExactEntry> trace_box(const ::openvdb::CoordBBox& box, unsigned level,
                                     std::size_t cap, bool* truncated = nullptr) const {
     for (int a = 0; a < 3; ++a)
       if (box.max()[a] + 1.0 < reach_lo_[a] || box.min()[a] - 1.0 > reach_hi_[a]) return {};
-    const VoxelBox voxels{{box.min()[0], box.min()[1], box.min()[2]},
-                          {box.max()[0], box.max()[1], box.max()[2]}};
-    return trace_in_box(line_, convention_, level, t0_, t1_, voxels, cap, truncated);
+    Rational low = t0_, high = t1_;
+    std::array<Rational, 3> lower, upper;
+    for (int a = 0; a < 3; ++a) {
+      const Rational& o = origin_[a];
+      const Rational& d = direction_[a];
+      lower[a] = Rational(box.min()[a]) - h_;
+      upper[a] = Rational(box.max()[a]) + 1 - h_;
+      if (d == 0) {
+        if (!(lower[a] <= o && o < upper[a])) return {};
+        continue;
+      }
+      Rational enter = (lower[a] - o) / d, leave = (upper[a] - o) / d;
+      if (d < 0) std::swap(enter, leave);
+      low = std::max(low, enter);
+      high = std::min(high, leave);
+    }
+    if (low > high) return {};
+    const auto inside_at = [&](const Rational& t) {
+      for (int a = 0; a < 3; ++a) {
+        const Rational x = origin_[a] + t * direction_[a];
+        if (!(lower[a] <= x && x < upper[a])) return false;
+      }
+      return true;
+    };
+    bool cut = false;
+    std::vector<ExactEntry> traced = trace_exact_range(line_, map_, {convention_, level}, low, high, cap, cut);
+    if (truncated != nullptr) *truncated = cut;
+    if (!traced.empty() && !cut && !inside_at(high)) traced.pop_back();
+    if (!traced.empty() && !inside_at(low)) traced.erase(traced.begin());
+    return traced;
   }
 
   bool add_nodes(std::vector<ExactNode>& out, const ::openvdb::CoordBBox& box, int k,
@@ -241,6 +275,9 @@ class TreeReference {
 
   const TreeT& tree_;
   Line line_;
+  WorldMap map_;
+  std::array<Rational, 3> origin_;     // the exact index-space line
+  std::array<Rational, 3> direction_;
   Rational t0_;
   Rational t1_;
   Convention convention_;
