@@ -281,6 +281,7 @@ class TreeReference {
   Rational t0_;
   Rational t1_;
   Convention convention_;
+  Rational h_;
   std::array<double, 3> reach_lo_{};  // the segment lies inside [reach_lo_, reach_hi_]
   std::array<double, 3> reach_hi_{};
 };
