@@ -134,6 +134,14 @@ Ray<T> aimed_ray(const TreeCase& tree_case, Convention convention) {
   return aimed<T>(from, point_in(tree_case, convention));
 }
 
+// An end one top-level block of t after t0 or none (+inf); never before t0.
+template <class T>
+T block_end_after(const TreeCase& tree_case, T t0) {
+  return std::max(*rc::gen::element(static_cast<T>(1 << tree_case.log2[0]),
+                                    std::numeric_limits<T>::infinity()),
+                  t0);
+}
+
 // Along one or two axes, the others +-0: from a corner, along a face or an edge.
 template <class T>
 Ray<T> axis_parallel_ray(const TreeCase& tree_case, Convention convention) {
@@ -147,9 +155,7 @@ Ray<T> axis_parallel_ray(const TreeCase& tree_case, Convention convention) {
                            : *rc::gen::element(T(0), T(-0.0));
   }
   ray.t0 = start<T>();
-  ray.t1 = std::max(*rc::gen::element(static_cast<T>(1 << tree_case.log2[0]),
-                                      std::numeric_limits<T>::infinity()),
-                    ray.t0);
+  ray.t1 = block_end_after(tree_case, ray.t0);
   return ray;
 }
 
@@ -161,9 +167,7 @@ Ray<T> random_direction_ray(const TreeCase& tree_case, Convention convention) {
   for (int a = 0; a < 3; ++a) ray.origin[a] = static_cast<T>(from[a] + jitter());
   ray.direction = *direction<T>();
   ray.t0 = start<T>();
-  ray.t1 = std::max(*rc::gen::element(static_cast<T>(1 << tree_case.log2[0]),
-                                      std::numeric_limits<T>::infinity()),
-                    ray.t0);
+  ray.t1 = block_end_after(tree_case, ray.t0);
   return ray;
 }
 
