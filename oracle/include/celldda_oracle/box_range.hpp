@@ -31,19 +31,25 @@ struct VoxelBox {
 /// less an end entry whose point lies outside the box (where the ray enters or leaves through
 /// a face that belongs to the neighbour; its index may even be beyond int32). Strictly between
 /// low and high the point is inside the box on every axis. Empty when the ray misses the box;
-/// at most `cap` entries, `*truncated` (when given) saying whether the list was cut.
+/// at most `cap` entries, `*truncated` (when given) saying whether the list was cut. Given a
+/// WorldMap, `line` is in world coordinates and the box in index space: the exact index-space
+/// line (o - T) / s + t d / s is clipped (contract section 10).
 inline std::vector<ExactEntry> trace_in_box(const Line& line, Convention convention,
                                             unsigned level, const CGAL::Exact_rational& t_low,
                                             const CGAL::Exact_rational& t_high,
                                             const VoxelBox& box, std::size_t cap,
-                                            bool* truncated = nullptr) {
+                                            bool* truncated = nullptr,
+                                            const WorldMap& map = WorldMap{}) {
   using Rational = CGAL::Exact_rational;
   if (truncated != nullptr) *truncated = false;
   const Rational h = convention == Convention::cell ? Rational(1, 2) : Rational(0);
   Rational low = t_low, high = t_high;
-  std::array<Rational, 3> lower, upper;
+  std::array<Rational, 3> origin, direction, lower, upper;
   for (int a = 0; a < 3; ++a) {
-    const Rational o = line[a], d = line[3 + a];
+    origin[a] = (Rational(line[a]) - Rational(map.translation[a])) / Rational(map.scale[a]);
+    direction[a] = Rational(line[3 + a]) / Rational(map.scale[a]);
+    const Rational& o = origin[a];
+    const Rational& d = direction[a];
     lower[a] = Rational(box.lo[a]) - h;
     upper[a] = Rational(box.hi[a]) + 1 - h;
     if (d == 0) {
@@ -58,14 +64,14 @@ inline std::vector<ExactEntry> trace_in_box(const Line& line, Convention convent
   if (low > high) return {};
   const auto inside_at = [&](const Rational& t) {
     for (int a = 0; a < 3; ++a) {
-      const Rational x = Rational(line[a]) + t * Rational(line[3 + a]);
+      const Rational x = origin[a] + t * direction[a];
       if (!(lower[a] <= x && x < upper[a])) return false;
     }
     return true;
   };
   bool cut = false;
   std::vector<ExactEntry> traced =
-      trace_exact_range(line, {convention, level}, low, high, cap, cut);
+      trace_exact_range(line, map, {convention, level}, low, high, cap, cut);
   if (truncated != nullptr) *truncated = cut;
   if (!traced.empty() && !cut && !inside_at(high)) traced.pop_back();
   if (!traced.empty() && !inside_at(low)) traced.erase(traced.begin());

@@ -20,6 +20,7 @@
 #include <openvdb/openvdb.h>
 
 #include "celldda/ray.hpp"
+#include "celldda_oracle/box_range.hpp"
 #include "celldda_oracle/exact_range.hpp"
 #include "celldda_oracle/oracle.hpp"
 #include "celldda_oracle/rounding.hpp"
@@ -67,8 +68,7 @@ class TreeReference {
  public:
   TreeReference(const TreeT& tree, const Line& line, double t0, double t1, Convention convention,
                 const WorldMap& map = WorldMap{})
-      : tree_(tree), line_(line), map_(map), t0_(t0), t1_(t1), convention_(convention),
-        h_(convention == Convention::cell ? Rational(1, 2) : Rational(0)) {
+      : tree_(tree), line_(line), map_(map), t0_(t0), t1_(t1), convention_(convention) {
     for (int a = 0; a < 3; ++a) {
       origin_[a] = (Rational(line[a]) - Rational(map.translation[a])) / Rational(map.scale[a]);
       direction_[a] = Rational(line[3 + a]) / Rational(map.scale[a]);
@@ -217,43 +217,15 @@ class TreeReference {
     }
   }
 
-  // The oracle's list at block level `level` over the exact times the ray is in `box` (clipped
-  // here in rationals, in index space or through the world map), after a quick test that the
-  // segment cannot meet it.
+  // The oracle's list at block level `level` over the exact times the ray is in `box`
+  // (box_range.hpp, through the world map), after a quick test that the segment cannot meet it.
   std::vector<ExactEntry> trace_box(const ::openvdb::CoordBBox& box, unsigned level,
                                     std::size_t cap, bool* truncated = nullptr) const {
     for (int a = 0; a < 3; ++a)
       if (box.max()[a] + 1.0 < reach_lo_[a] || box.min()[a] - 1.0 > reach_hi_[a]) return {};
-    Rational low = t0_, high = t1_;
-    std::array<Rational, 3> lower, upper;
-    for (int a = 0; a < 3; ++a) {
-      const Rational& o = origin_[a];
-      const Rational& d = direction_[a];
-      lower[a] = Rational(box.min()[a]) - h_;
-      upper[a] = Rational(box.max()[a]) + 1 - h_;
-      if (d == 0) {
-        if (!(lower[a] <= o && o < upper[a])) return {};
-        continue;
-      }
-      Rational enter = (lower[a] - o) / d, leave = (upper[a] - o) / d;
-      if (d < 0) std::swap(enter, leave);
-      low = std::max(low, enter);
-      high = std::min(high, leave);
-    }
-    if (low > high) return {};
-    const auto inside_at = [&](const Rational& t) {
-      for (int a = 0; a < 3; ++a) {
-        const Rational x = origin_[a] + t * direction_[a];
-        if (!(lower[a] <= x && x < upper[a])) return false;
-      }
-      return true;
-    };
-    bool cut = false;
-    std::vector<ExactEntry> traced = trace_exact_range(line_, map_, {convention_, level}, low, high, cap, cut);
-    if (truncated != nullptr) *truncated = cut;
-    if (!traced.empty() && !cut && !inside_at(high)) traced.pop_back();
-    if (!traced.empty() && !inside_at(low)) traced.erase(traced.begin());
-    return traced;
+    const VoxelBox voxels{{box.min()[0], box.min()[1], box.min()[2]},
+                          {box.max()[0], box.max()[1], box.max()[2]}};
+    return trace_in_box(line_, convention_, level, t0_, t1_, voxels, cap, truncated, map_);
   }
 
   bool add_nodes(std::vector<ExactNode>& out, const ::openvdb::CoordBBox& box, int k,
@@ -281,7 +253,6 @@ class TreeReference {
   Rational t0_;
   Rational t1_;
   Convention convention_;
-  Rational h_;
   std::array<double, 3> reach_lo_{};  // the segment lies inside [reach_lo_, reach_hi_]
   std::array<double, 3> reach_hi_{};
 };
