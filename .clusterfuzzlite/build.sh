@@ -9,7 +9,8 @@
 #     SRC=/path/to/parent-of-celldda OUT=/tmp/out .clusterfuzzlite/build.sh
 source_dir="$SRC/celldda"
 build_dir="${WORK:-/tmp}/celldda-build"  # OSS-Fuzz sets $WORK
-targets=(fuzz_trace_vs_oracle fuzz_trace_robust fuzz_tree_vs_oracle fuzz_trace_text)
+targets=()  # one target a fuzz/fuzz_<what>.cc
+for source in "$source_dir"/fuzz/fuzz_*.cc; do targets+=("$(basename "$source" .cc)"); done
 static_library() { "$CXX" -print-file-name="lib$1.a"; }
 
 # Portable binaries (no -march=x86-64-v3): the fuzzing machines are not known in advance.

@@ -30,11 +30,14 @@ while [ $# -gt 0 ]; do
   esac
   shift
 done
-[ ${#targets[@]} -gt 0 ] || targets=(fuzz_trace_vs_oracle fuzz_trace_robust fuzz_tree_vs_oracle fuzz_trace_text)
+# Every target is one fuzz/fuzz_<what>.cc, so the default list is read from the folder.
+if [ ${#targets[@]} -eq 0 ]; then
+  for source in fuzz/fuzz_*.cc; do targets+=("$(basename "$source" .cc)"); done
+fi
 
 if [ "$build" = 1 ]; then
   cmake --preset fuzz >/dev/null
-  cmake --build --preset fuzz
+  cmake --build --preset fuzz --target "${targets[@]}"
 fi
 
 campaign="$build_dir/campaign"
