@@ -17,8 +17,11 @@ add_executable(celldda_tests
   rejection_test.cpp
   rounded_quotient_test.cpp
   rounding_fallback_test.cpp
+  tie_compare_guard_test.cpp
   time_scaling_extremes_test.cpp
-  tree_traversal_test.cpp)
+  tree_early_stop_test.cpp
+  tree_traversal_test.cpp
+  zero_crossing_refine_test.cpp)
 target_link_libraries(celldda_tests PRIVATE celldda::celldda celldda_project_options GTest::gtest_main)
 target_include_directories(celldda_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(celldda_tests PRIVATE

@@ -1,8 +1,11 @@
 // Exact instants (celldda/tree/instant.hpp) on hand-worked rays: the index at a crossing
 // instant with the contract's floor on tied axes, the limits just after and before it, exact
-// order of instants whose rounded times are equal, and rounding that matches exact mode's.
+// order of instants whose rounded times are equal, and rounding that matches exact mode's; the
+// index where the rounded guess is far off or out of reach, comparisons with values, and the
+// transition between blocks.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 
 #include "celldda/exact_dda.hpp"
@@ -72,6 +75,68 @@ TEST(Instant, RoundingIsExactModes) {
       const float expected = crossings.crossing(a, b).time;
       EXPECT_EQ(round_instant<float>(line, Instant{a, b}, counts), expected) << a << " " << b;
     }
+}
+
+// index_at's guess comes from a rounded time: with t* = 1001 / (3 * 2^-50) near 2^58.4 (ulp 64),
+// RN(t*) - t* = 64/3 (1001 * 2^50 = 3q + 2, and RN(t*) lies 21 1/3 above it), so on axis 1,
+// with o = RN(t*) and d = -1, the exact point x = o - t* = 21 1/3 while the guess
+// fma(RN(t*), -1, o) is 0: the search gallops up to 32 and bisects down to 21.
+TEST(Instant, IndexIsExactWhenTheRoundedGuessIsFarOff) {
+  const double d0 = 3 * 0x1p-50, t_rounded = 1001 / d0;
+  const Line line{{0, t_rounded, 0}, {d0, -1, 0}, 0};
+  exact::PathCounts counts;
+  const Instant x_reaches_1001{0, 1001};
+  EXPECT_EQ(index_at(line, x_reaches_1001, 1, Side::at, counts), 21);
+  EXPECT_EQ(index_at(line, x_reaches_1001, 1, Side::after, counts), 21);
+  EXPECT_EQ(index_at(line, x_reaches_1001, 1, Side::before, counts), 21);
+  // The mirror, 1000 * 2^50 = 3q + 1: RN(t*) - t* = -64/3, x = -21 1/3, index -22.
+  const double t_below = 1000 / d0;
+  const Line below{{0, t_below, 0}, {d0, -1, 0}, 0};
+  EXPECT_EQ(index_at(below, Instant{0, 1000}, 1, Side::at, counts), -22);
+}
+
+// A guess beyond 2^33 is no guess: with d0 = 3 * 2^-1000 and d1 = -3 * 2^-900 (so that
+// t* d1 = -1001 * 2^100 exactly), o1 = 1001 * 2^100 puts the exact point on x = 0, while the
+// rounded time's error, 64/3 * 2^950, times |d1| is 2^56: the guess is replaced by 0.
+TEST(Instant, IndexIsExactWhenTheRoundedGuessIsOutOfReach) {
+  const Line line{{0, 1001 * 0x1p100, 0}, {3 * 0x1p-1000, -3 * 0x1p-900, 0}, 0};
+  exact::PathCounts counts;
+  const Instant x_reaches_1001{0, 1001};
+  const double t_rounded = 1001 / line.direction[0];
+  ASSERT_GE(std::fabs(std::fma(t_rounded, line.direction[1], line.origin[1])), 0x1p33);
+  // On the node boundary y = 0 at the instant, moving down: node 0 at and before, -1 after.
+  EXPECT_EQ(index_at(line, x_reaches_1001, 1, Side::at, counts), 0);
+  EXPECT_EQ(index_at(line, x_reaches_1001, 1, Side::before, counts), 0);
+  EXPECT_EQ(index_at(line, x_reaches_1001, 1, Side::after, counts), -1);
+}
+
+// Parameter values compare as values, and an infinite value on either side decides.
+TEST(Instant, ValuesAndInfiniteValuesCompareOnEitherSide) {
+  const Line line = Line::of(tie_ray, Convention::node);
+  exact::PathCounts counts;
+  const double inf = std::numeric_limits<double>::infinity();
+  const Instant crossing{0, 1.0};  // t = 1/2
+  EXPECT_EQ(compare(line, Instant{-1, 0.25}, Instant{-1, 0.25}, counts), 0);
+  EXPECT_EQ(compare(line, Instant{-1, 0.25}, Instant{-1, 0.5}, counts), -1);
+  EXPECT_EQ(compare(line, Instant{-1, 0.5}, Instant{-1, 0.25}, counts), 1);
+  EXPECT_EQ(compare(line, crossing, Instant{-1, inf}, counts), -1);
+  EXPECT_EQ(compare(line, crossing, Instant{-1, -inf}, counts), 1);
+  EXPECT_EQ(compare(line, crossing, Instant{-1, 0.5}, counts), 0);
+}
+
+// The transition between consecutive blocks is the face the changed axis crossed; between a
+// block and itself there is none.
+TEST(Instant, TransitionIsTheCrossedFaceOrNone) {
+  const Line line = Line::of(tie_ray, Convention::cell);
+  const Instant up = transition(line, Index3{0, 4, 0}, Index3{0, 8, 0});
+  EXPECT_EQ(up.axis, 1);
+  EXPECT_EQ(up.value, 7.5);  // block 8's lower face, moving +
+  const Instant down = transition(line, Index3{0, 4, 0}, Index3{-4, 4, 0});
+  EXPECT_EQ(down.axis, 0);
+  EXPECT_EQ(down.value, -0.5);  // block 0's lower face, moving -
+  const Instant none = transition(line, Index3{0, 4, 0}, Index3{0, 4, 0});
+  EXPECT_EQ(none.axis, -1);
+  EXPECT_TRUE(std::isnan(none.value));
 }
 
 }  // namespace

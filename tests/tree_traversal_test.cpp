@@ -4,9 +4,10 @@
 // expanded and whole), the first active voxel, the spans and the nodes visited at every level.
 // Trees with small blocks (so that rays cross many of them) and OpenVDB's sizes, near the
 // origin and near both ends of int32; both conventions, both precisions; early stops;
-// semi-infinite rays (OpenVDB #1710) over empty and tiled trees.
+// semi-infinite rays (OpenVDB #1710) over empty and tiled trees; rays on the bounds' faces.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -310,6 +311,43 @@ TEST(TreeTraversalSemiInfinite, TiledTreeIsTheFlatTraversalUpToPastTheTree) {
   }
 }
 
+// Rays that start, end or touch on the faces of the tree's bounds, or pass beside them on an
+// axis they do not move along: the clip's closed and open ends, against the flat traversal.
+// One top-level tile fills the bounds, voxels 0 .. 15: the box [-h, 16 - h) on every axis.
+TEST(TreeTraversalClip, RaysOnTheBoundsFacesAreTheFlatTraversalFiltered) {
+  testing::SetTree<3> tree({4, 2, 1});
+  ASSERT_TRUE(tree.add_tile(0, {0, 0, 0}));
+  struct Case {
+    const char* what;
+    std::array<double, 3> o, d;  // node coordinates: the cell convention's are h lower
+    double t0, t1;
+  };
+  const Case cases[] = {
+      {"beside, not moving on y", {0.5, 20, 0.5}, {1, 0, 0}, 0, 10},
+      {"starts on the lower face", {-1, 0.5, 0.5}, {1, 0, 0}, 1, 5},
+      {"ends on the upper face", {0.5, 0.5, 0.5}, {1, 0, 0}, 0, 15.5},
+      {"ends on the lower face, moving down", {5.5, 0.5, 0.5}, {-1, 0, 0}, 0, 5.5},
+      {"touches the lower face", {-1, 0.5, 0.5}, {1, 0, 0}, 0, 1},
+      {"touches the upper face", {17, 0.5, 0.5}, {-1, 0, 0}, 0, 1},
+      {"starts on the upper face, moving in", {16, 0.5, 0.5}, {-1, 0, 0}, 0, 3},
+      {"starts on the upper face, moving out", {16, 0.5, 0.5}, {1, 0, 0}, 0, 3},
+      {"touches the lower corner", {-1, -1, 0.5}, {1, 1, 0}, 0, 1},
+      {"touches the upper corner", {17, 17, 0.5}, {-1, -1, 0}, 0, 1},
+  };
+  for (Convention convention : {Convention::cell, Convention::node}) {
+    const double h = convention == Convention::cell ? 0.5 : 0;
+    for (const Case& c : cases) {
+      Ray<double> ray{c.o, c.d, c.t0, c.t1};
+      for (double& x : ray.origin) x -= h;
+      SCOPED_TRACE(c.what);
+      EXPECT_TRUE(check_ray(tree, ray, ray, convention));
+      const Ray<float> ray_f{{float(ray.origin[0]), float(ray.origin[1]), float(ray.origin[2])},
+                             {float(c.d[0]), float(c.d[1]), float(c.d[2])}, float(c.t0), float(c.t1)};
+      EXPECT_TRUE(check_ray(tree, ray_f, ray_f, convention));
+    }
+  }
+}
+
 // Rejections: the reasons of validate(), with infinite t allowed.
 TEST(TreeTraversalRejects, InvalidRays) {
   testing::SetTree<3> tree({4, 2, 1});
@@ -322,6 +360,7 @@ TEST(TreeTraversalRejects, InvalidRays) {
   };
   EXPECT_EQ(error_of({{nan, 0, 0}, {1, 0, 0}, 0, 1}), RayError::non_finite);
   EXPECT_EQ(error_of({{0, 0, 0}, {1, 0, 0}, nan, 1}), RayError::non_finite);
+  EXPECT_EQ(error_of({{0, 0, 0}, {1, 0, 0}, 0, nan}), RayError::non_finite);
   EXPECT_EQ(error_of({{0, 0, 0}, {0, 0, 0}, 0, 1}), RayError::zero_direction);
   EXPECT_EQ(error_of({{0, 0, 0}, {1, 0, 0}, 2, 1}), RayError::reversed_range);
   EXPECT_EQ(error_of({{-5, 0, 0}, {1, 0, 0}, -std::numeric_limits<double>::infinity(), 0}), RayError::none);

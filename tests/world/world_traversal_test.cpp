@@ -7,7 +7,10 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <iterator>
 #include <random>
+#include <set>
+#include <string>
 
 #include "celldda/trace.hpp"
 #include "celldda/world/axis_map.hpp"
@@ -229,21 +232,65 @@ TEST(WorldTraversal, RejectsAsTheOracleDoes) {
                                  Ray<double>{{0, 0, 0}, {1, 0, 0}, 1, 0},
                                  // u = x / 1e-3 passes 2^31 at x = 2147483.6475
                                  Ray<double>{{0, 2147483.0, 0}, {0, 1, 0}, 0, 1},
-                                 Ray<double>{{0, 2147483.0, 0}, {0, 1, 0}, 0, 0.5}}) {
+                                 Ray<double>{{0, 2147483.0, 0}, {0, 1, 0}, 0, 0.5},
+                                 // the same range from its far end: the start is beyond 2^31
+                                 Ray<double>{{0, 2147484.0, 0}, {0, -1, 0}, 0, 1}}) {
     const auto list = world_list(ray, map, grid);
     EXPECT_EQ(differs_from_oracle(list, ray, map, grid), "");
   }
   EXPECT_EQ(world_list(Ray<double>{{0, 2147483.0, 0}, {0, 1, 0}, 0, 1}, map, grid).result.error,
+            RayError::index_out_of_range);
+  EXPECT_EQ(world_list(Ray<double>{{0, 2147484.0, 0}, {0, -1, 0}, 0, 1}, map, grid).result.error,
             RayError::index_out_of_range);
   EXPECT_EQ(world_list(Ray<double>{{0, 0, 0}, {1, 0, 0}, 0, 1}, map, Grid{Convention::cell, 32})
                 .result.error,
             RayError::level_out_of_range);
 }
 
+// The cap: a list longer than max_entries stops after that many, marked truncated, with the
+// same entries as the uncapped list, as the oracle's capped list.
+TEST(WorldTraversal, CapTruncatesAsTheOracleDoes) {
+  const world::AxisMap map = axis_map({0.3, 0, 0}, {0.1, 1e-3, 2});
+  const Grid grid{Convention::cell, 0};
+  const Ray<double> ray{{0, 0, 0}, {1, 0.01, 0.5}, 0, 3};
+  const auto whole = world_list(ray, map, grid);
+  ASSERT_FALSE(whole.result.truncated);
+  ASSERT_GT(whole.entries.size(), 5u);
+  const auto capped = world_list(ray, map, grid, 5);
+  EXPECT_TRUE(capped.result.truncated);
+  EXPECT_EQ(capped.result.entries, 5u);
+  ASSERT_EQ(capped.entries.size(), 5u);
+  for (std::size_t k = 0; k < 5; ++k) {
+    EXPECT_EQ(capped.entries[k].ijk, whole.entries[k].ijk) << k;
+    EXPECT_EQ(capped.entries[k].t_enter, whole.entries[k].t_enter) << k;
+    EXPECT_EQ(capped.entries[k].t_exit, whole.entries[k].t_exit) << k;
+  }
+  EXPECT_EQ(differs_from_oracle(capped, ray, map, grid, 5), "");
+}
+
+// Every map refusal has its own name for messages, and a value outside the enumeration is
+// "unknown".
+TEST(WorldMap, EveryRefusalHasItsOwnName) {
+  const world::MapError errors[] = {world::MapError::none,
+                                    world::MapError::non_finite,
+                                    world::MapError::zero_scale,
+                                    world::MapError::scale_out_of_range,
+                                    world::MapError::translation_out_of_range,
+                                    world::MapError::not_axis_aligned,
+                                    world::MapError::not_linear};
+  std::set<std::string> names;
+  for (world::MapError error : errors) names.insert(world::describe(error));
+  EXPECT_EQ(names.size(), std::size(errors));
+  EXPECT_EQ(names.count("unknown"), 0u);
+  EXPECT_STREQ(world::describe(world::MapError::zero_scale), "zero scale");
+  EXPECT_STREQ(world::describe(static_cast<world::MapError>(200)), "unknown");
+}
+
 TEST(WorldMap, RejectsMapsOutsideTheValidatedRange) {
   world::AxisMap map;
   const double inf = std::numeric_limits<double>::infinity();
   EXPECT_EQ(world::AxisMap::make({0, 0, 0}, {1, inf, 1}, map), world::MapError::non_finite);
+  EXPECT_EQ(world::AxisMap::make({0, 0, inf}, {1, 1, 1}, map), world::MapError::non_finite);
   EXPECT_EQ(world::AxisMap::make({0, 0, 0}, {1, 0, 1}, map), world::MapError::zero_scale);
   EXPECT_EQ(world::AxisMap::make({0, 0, 0}, {1, 0x1p-401, 1}, map),
             world::MapError::scale_out_of_range);

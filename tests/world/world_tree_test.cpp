@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <limits>
 #include <optional>
 #include <random>
 #include <vector>
@@ -166,7 +167,37 @@ TEST(WorldTree, IdentityMapGivesTheIndexSpaceAnswers) {
   }
 }
 
-// Semi-infinite world rays and a rejected one: the tree's own rules.
+// world::compare, the order of world instants: values as values, an infinite value on either
+// side, and crossings whose rounded times are equal, decided exactly.
+TEST(WorldTree, InstantsCompareExactlyWhenTheirRoundedTimesTie) {
+  exact::PathCounts counts;
+  const double inf = std::numeric_limits<double>::infinity();
+  // x = u / 2 on axes 0 and 1: u0 = 1/2 + t and u1 = 1/2 - t, so u0 = 1 and u1 = 0 at t = 1/2.
+  const world::AxisMap half = testing::axis_map({0, 0, 0}, {0.5, 0.5, 1});
+  const Ray<double> tie{{0.25, 0.25, 0.25}, {0.5, -0.5, 0}, 0, 1};
+  const auto line = world::WorldLine::of(tie, Convention::node, half);
+  const tree::Instant u0_reaches_1{0, 1.0}, u1_reaches_0{1, 0.0};
+  EXPECT_EQ(world::compare(line, u0_reaches_1, u1_reaches_0, counts), 0);
+  EXPECT_EQ(world::compare(line, u1_reaches_0, tree::Instant{-1, 0.5}, counts), 0);
+  EXPECT_EQ(world::compare(line, tree::Instant{-1, 0.5}, tree::Instant{-1, 0.5}, counts), 0);
+  EXPECT_EQ(world::compare(line, tree::Instant{-1, 0.25}, tree::Instant{-1, 0.5}, counts), -1);
+  EXPECT_EQ(world::compare(line, tree::Instant{-1, inf}, u0_reaches_1, counts), 1);
+  EXPECT_EQ(world::compare(line, tree::Instant{-1, -inf}, u0_reaches_1, counts), -1);
+  EXPECT_EQ(world::compare(line, u0_reaches_1, tree::Instant{-1, inf}, counts), -1);
+  EXPECT_EQ(world::compare(line, u0_reaches_1, tree::Instant{-1, -inf}, counts), 1);
+  // Identity map, o = (0, 2^-60, 0), d = (1, 1, 1): u0 = 1 at t = 1, u1 = 1 at t = 1 - 2^-60,
+  // both rounded to 1.
+  const Ray<double> near{{0, 0x1p-60, 0}, {1, 1, 1}, 0, 4};
+  const auto near_line = world::WorldLine::of(near, Convention::node, world::AxisMap{});
+  const tree::Instant x{0, 1.0}, y{1, 1.0};
+  EXPECT_EQ(world::compare(near_line, x, y, counts), 1);
+  EXPECT_EQ(world::compare(near_line, y, x, counts), -1);
+  EXPECT_EQ(world::compare(near_line, y, tree::Instant{-1, 1.0}, counts), -1);
+  EXPECT_EQ(world::compare(near_line, tree::Instant{-1, 1.0}, y, counts), 1);
+  EXPECT_GT(counts.tie_checks, 0u);
+}
+
+// Semi-infinite world rays, beside the bounds too, and a rejected one: the tree's own rules.
 TEST(WorldTree, SemiInfiniteAndRejectedRays) {
   testing::SetTree<3> tree({4, 2, 1});
   tree.add_voxel({3, 4, 5});
@@ -182,6 +213,16 @@ TEST(WorldTree, SemiInfiniteAndRejectedRays) {
                                              CGAL::Exact_rational(0.1) * CGAL::Exact_rational(5, 2) +
                                              CGAL::Exact_rational(10));
   EXPECT_EQ(first->t_enter, exact);
+  // The same line beside the tree's bounds ([-1/2, 31/2) in u_y): u_y = 20 at x_y = -3.7, and
+  // u_y = -3 at x_y = 0.9 (the negative scale mirrors y). Either way nothing, and no error.
+  for (double beside : {-3.7, 0.9}) {
+    RayError none = RayError::zero_direction;
+    EXPECT_FALSE(tree::first_active(tree, map, Ray<double>{{-10, beside, 0.8}, {1, 0, 0}, -inf, inf},
+                                    Convention::cell, &none)
+                     .has_value())
+        << beside;
+    EXPECT_EQ(none, RayError::none) << beside;
+  }
   RayError error = RayError::none;
   EXPECT_FALSE(tree::first_active(tree, map, Ray<double>{{0, 0, 0}, {0, 0, 0}, 0, 1},
                                   Convention::cell, &error));

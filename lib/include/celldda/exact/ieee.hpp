@@ -14,13 +14,20 @@
 #endif
 
 // CELLDDA_COLD marks the exact fallbacks: out of line and out of the hot path's way.
-// CELLDDA_HOT_INLINE marks the per-step fast paths, which compilers otherwise may call.
+// CELLDDA_HOT_INLINE marks the per-step fast paths, which compilers otherwise may call. The
+// coverage build defines it as plain `inline` (CMakePresets.json): gcov counts every inlined
+// copy of a line apart, so a branch that one copy takes and another never does would read as
+// not covered; one out-of-line copy counts each branch of the source once.
 #if defined(__GNUC__) || defined(__clang__)
 #define CELLDDA_COLD __attribute__((noinline, cold))
+#ifndef CELLDDA_HOT_INLINE
 #define CELLDDA_HOT_INLINE inline __attribute__((always_inline))
+#endif
 #else
 #define CELLDDA_COLD
+#ifndef CELLDDA_HOT_INLINE
 #define CELLDDA_HOT_INLINE inline
+#endif
 #endif
 
 namespace celldda::exact {
