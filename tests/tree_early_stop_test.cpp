@@ -1,6 +1,6 @@
 // Every tree query stops where its sink says, at every kind of event the walk passes: a span
-// closed by an inactive voxel inside a leaf or by an inactive block above the voxels, a whole
-// active tile, a node visit. The query reports the stop and nothing after it.
+// closed by an inactive voxel inside a leaf, by an inactive block above the voxels or by the
+// end, a whole active tile, a node visit. The query reports the stop and nothing after it.
 #include <gtest/gtest.h>
 
 #include <vector>
@@ -57,6 +57,21 @@ TEST(TreeEarlyStop, SpanSinkStopsAtTheGapThatClosesTheSpan) {
     EXPECT_EQ(first[0].t_enter, 0) << x0;
     EXPECT_EQ(first[0].t_exit, 0.5) << x0;
   }
+}
+
+// From x = 16.5 the one span, the two tiles' [0, 31.5], is closed by the end of the walk; a
+// sink that stops there is reported as stopped too.
+TEST(TreeEarlyStop, SpanSinkStopsAtTheSpanTheEndCloses) {
+  const testing::SetTree<3> tree = stepping_tree();
+  bool stopped = false;
+  const auto all = spans(tree, along_x(16.5), 100, stopped);
+  EXPECT_FALSE(stopped);
+  const auto first = spans(tree, along_x(16.5), 1, stopped);
+  EXPECT_TRUE(stopped);
+  ASSERT_EQ(all.size(), 1u);
+  ASSERT_EQ(first.size(), 1u);
+  EXPECT_EQ(first[0].t_enter, 0);
+  EXPECT_EQ(first[0].t_exit, 31.5);
 }
 
 // From x = 16.5, with tiles whole, the first entry is the tile [16, 32) (t in [0, 15.5]); a
