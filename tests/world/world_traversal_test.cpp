@@ -234,13 +234,17 @@ TEST(WorldTraversal, RejectsAsTheOracleDoes) {
                                  Ray<double>{{0, 2147483.0, 0}, {0, 1, 0}, 0, 1},
                                  Ray<double>{{0, 2147483.0, 0}, {0, 1, 0}, 0, 0.5},
                                  // the same range from its far end: the start is beyond 2^31
-                                 Ray<double>{{0, 2147484.0, 0}, {0, -1, 0}, 0, 1}}) {
+                                 Ray<double>{{0, 2147484.0, 0}, {0, -1, 0}, 0, 1},
+                                 // and mirrored: the start is below -2^31
+                                 Ray<double>{{0, -2147484.0, 0}, {0, 1, 0}, 0, 1}}) {
     const auto list = world_list(ray, map, grid);
     EXPECT_EQ(differs_from_oracle(list, ray, map, grid), "");
   }
   EXPECT_EQ(world_list(Ray<double>{{0, 2147483.0, 0}, {0, 1, 0}, 0, 1}, map, grid).result.error,
             RayError::index_out_of_range);
   EXPECT_EQ(world_list(Ray<double>{{0, 2147484.0, 0}, {0, -1, 0}, 0, 1}, map, grid).result.error,
+            RayError::index_out_of_range);
+  EXPECT_EQ(world_list(Ray<double>{{0, -2147484.0, 0}, {0, 1, 0}, 0, 1}, map, grid).result.error,
             RayError::index_out_of_range);
   EXPECT_EQ(world_list(Ray<double>{{0, 0, 0}, {1, 0, 0}, 0, 1}, map, Grid{Convention::cell, 32})
                 .result.error,
