@@ -29,7 +29,9 @@ TEST(WorldSearch, LargestHoldingFindsTheAnswerFromAnyGuess) {
       };
       EXPECT_EQ(largest_holding(low, high, guess, holds), answer) << answer << " " << guess;
       EXPECT_LE(calls, budget) << answer << " " << guess;
-      if (guess == answer) EXPECT_LE(calls, 2) << answer;  // a right guess takes two
+      if (guess == answer) {
+        EXPECT_LE(calls, 2) << answer;  // a right guess takes two
+      }
     }
   }
 }
