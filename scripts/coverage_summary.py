@@ -74,6 +74,22 @@ def branches_by_line(build_dir, root):
     return per_line
 
 
+def without_call_edges(shape):
+    """The positions of a shape that remain when every call that may throw loses its two edges:
+    the normal return (fallthrough) just before the exception edge, and the exception edge."""
+    kept, i = [], 0
+    while i < len(shape):
+        if i + 1 < len(shape) and shape[i + 1][0] and not shape[i][0] and shape[i][1]:
+            i += 2
+            continue
+        if shape[i][0]:
+            i += 1
+            continue
+        kept.append(i)
+        i += 1
+    return kept
+
+
 def merged_branches(functions):
     """A line's branches, (taken, throw) each, from {(function, shape): counts}.
 
@@ -81,7 +97,10 @@ def merged_branches(functions):
     is the line's shortest one, p, repeated k times is k copies of the line (gcov lists the
     copies of a line that lambdas and inlined functions leave in one function one after the
     other): it is folded onto p, position by position. Lists of other shapes stay apart, one
-    group per shape. Within a group a branch is taken when any list takes it."""
+    group per shape. Within a group a branch is taken when any list takes it. Then a group
+    whose shape is another's less the two edges of each call that may throw (the same line
+    where the callee cannot throw: a sink that is a lambda without a throw, say) shares its
+    other branches with that one, position by position."""
     if not functions:
         return []
     base = min((shape for _, shape in functions), key=len)
@@ -93,6 +112,13 @@ def merged_branches(functions):
         taken = groups.setdefault(group, [False] * len(group))
         for i, count in enumerate(counts):
             taken[i % len(group)] = taken[i % len(group)] or count > 0
+    for shape, taken in groups.items():
+        kept = without_call_edges(shape)
+        reduced = tuple(shape[i] for i in kept)
+        if reduced != shape and reduced in groups:
+            other = groups[reduced]
+            for j, i in enumerate(kept):
+                other[j] = taken[i] = other[j] or taken[i]
     return [(t, flags[0]) for group, taken in groups.items() for t, flags in zip(taken, group)]
 
 

@@ -1,7 +1,8 @@
 // round_crossing_exactly (celldda/world/world_exact.hpp), the world traversal's exact rounding,
 // on hand-made numerators N = T - o (boundary m = 0): exact ties at midpoints, broken to the
-// even neighbour whichever neighbour the search starts from, in float and double; a start one
-// value off on either side; and times at the largest finite value.
+// even neighbour whichever neighbour the search starts from, in float and double; a float
+// midpoint sent by the filter (round_crossing) to the search; a start one value off on either
+// side; and times at the largest finite value.
 //
 // The tie cases were found by a search over d (exact rationals): N = M d for a midpoint M
 // between two values of T, held exactly as N.hi + N.lo, where RN(N.hi / d) (the search's start)
@@ -12,6 +13,7 @@
 
 #include "celldda/exact/exact_accumulator.hpp"
 #include "celldda/exact/ieee.hpp"
+#include "celldda/exact/path_counts.hpp"
 #include "celldda/world/world_exact.hpp"
 
 namespace celldda::world {
@@ -40,6 +42,17 @@ TEST(WorldRoundingTies, FloatTieGoesEvenFromTheOddNeighbourBelow) {
   ASSERT_EQ(static_cast<float>(n_hi / d), odd);  // the search starts below
   ASSERT_FALSE(exact::has_even_significand(odd));
   EXPECT_EQ(round_crossing_exactly<float>(axis_with_numerator(n_hi, n_lo, d), 0), even);
+}
+
+// round_crossing, the filter in front of the search: N / d is a float midpoint, which the
+// corrected double rounding gets exactly, and a float midpoint goes to the exact search.
+TEST(WorldRoundingTies, FloatMidpointPassesTheFilterToTheSearch) {
+  const float even = 0x1.9d7f44p+0f;
+  const double d = 0x1.91457e8bc5f40p+0, n_hi = 0x1.44124bd33ae83p+1, n_lo = 0x1.9b5b8p-53;
+  exact::PathCounts counts;
+  EXPECT_EQ(round_crossing<float>(axis_with_numerator(n_hi, n_lo, d), 0, 1 / d, counts), even);
+  EXPECT_EQ(counts.roundings, 1u);
+  EXPECT_EQ(counts.rounding_fallbacks, 1u);
 }
 
 TEST(WorldRoundingTies, FloatTieGoesEvenFromTheOddNeighbourAbove) {

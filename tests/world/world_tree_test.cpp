@@ -181,6 +181,7 @@ TEST(WorldTree, InstantsCompareExactlyWhenTheirRoundedTimesTie) {
   EXPECT_EQ(world::compare(line, u1_reaches_0, tree::Instant{-1, 0.5}, counts), 0);
   EXPECT_EQ(world::compare(line, tree::Instant{-1, 0.5}, tree::Instant{-1, 0.5}, counts), 0);
   EXPECT_EQ(world::compare(line, tree::Instant{-1, 0.25}, tree::Instant{-1, 0.5}, counts), -1);
+  EXPECT_EQ(world::compare(line, tree::Instant{-1, 0.5}, tree::Instant{-1, 0.25}, counts), 1);
   EXPECT_EQ(world::compare(line, tree::Instant{-1, inf}, u0_reaches_1, counts), 1);
   EXPECT_EQ(world::compare(line, tree::Instant{-1, -inf}, u0_reaches_1, counts), -1);
   EXPECT_EQ(world::compare(line, u0_reaches_1, tree::Instant{-1, inf}, counts), -1);
