@@ -13,8 +13,11 @@ of it, position by position (the same code), and a line's branches are then thos
 instantiations merged: a branch is taken when any instantiation takes it. Branches are matched
 by shape (each one's throw and fallthrough flags, in gcov's order): instantiations whose code
 differs on the line (as `if constexpr` or the code of a type parameter makes it) are merged
-only with those of the same shape, and a list made of copies of the line's shortest shape
-(what lambdas of a template leave, one copy per instantiation) is folded onto it.
+only with those of the same shape, a list made of copies of the line's shortest shape (what
+lambdas of a template leave, one copy per instantiation) is folded onto it, and shapes that
+differ only by the two edges of a call (a callee that may throw in one instantiation and
+cannot in another) share their other branches. Like gcovr's merge by position, this assumes
+that lists of one shape on one line are the same code; it only ever matches lists of one line.
 The coverage preset compiles CELLDDA_HOT_INLINE (celldda/exact/ieee.hpp) as plain `inline`,
 so that the per-step fast paths are functions of their own too, not copies inside each caller.
 
