@@ -9,3 +9,10 @@ target_compile_definitions(celldda_tool PRIVATE CELLDDA_VERSION="${PROJECT_VERSI
 if(TARGET celldda_peers)
   target_link_libraries(celldda_tool PRIVATE celldda_peers)
 endif()
+# The test scenes, `celldda scene` and `celldda trace --grid`, when OpenVDB and NanoVDB are found.
+add_subdirectory(scenes)
+if(TARGET celldda_scenes)
+  target_sources(celldda_tool PRIVATE scene_command.cpp grid_trace_command.cpp grid_file.cpp)
+  target_link_libraries(celldda_tool PRIVATE celldda_scenes)
+  target_compile_definitions(celldda_tool PRIVATE CELLDDA_HAVE_GRIDS)
+endif()

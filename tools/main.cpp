@@ -1,8 +1,11 @@
-// celldda: the command-line tool. Subcommands: trace.
+// celldda: the command-line tool. Subcommands: trace, scene.
 #include <cstdio>
 #include <cstring>
 
 #include "trace_command.hpp"
+#ifdef CELLDDA_HAVE_GRIDS
+#include "scene_command.hpp"
+#endif
 #ifdef CELLDDA_HAVE_PEERS
 #include "celldda_peers/peers.hpp"
 #endif
@@ -16,7 +19,10 @@ const char* const usage =
     "\n"
     "commands:\n"
     "  trace    trace rays given as text and print their cell lists (contract section 5);\n"
-    "           'celldda trace --help' lists its options\n"
+    "           'celldda trace --help' lists its options (--grid FILE: tree queries on\n"
+    "           an OpenVDB or NanoVDB grid)\n"
+    "  scene    write a deterministic test scene (.vdb, .nvdb);\n"
+    "           'celldda scene --help' lists the kinds and options\n"
     "\n"
     "  -h, --help     this text\n"
     "  --version      the version\n";
@@ -44,6 +50,14 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (std::strcmp(command, "trace") == 0) return celldda::tool::run_trace(argc - 2, argv + 2);
+  if (std::strcmp(command, "scene") == 0) {
+#ifdef CELLDDA_HAVE_GRIDS
+    return celldda::tool::run_scene(argc - 2, argv + 2);
+#else
+    std::fputs("celldda scene: needs a build with OpenVDB and NanoVDB; this one has neither\n", stderr);
+    return 2;
+#endif
+  }
   std::fprintf(stderr, "celldda: unknown command '%s'\n%s", command, usage);
   return 2;
 }

@@ -12,6 +12,9 @@
 #include "celldda/trace.hpp"
 #include "celldda/trace_text.hpp"
 #include "line_reader.hpp"
+#ifdef CELLDDA_HAVE_GRIDS
+#include "grid_trace_command.hpp"
+#endif
 #ifdef CELLDDA_HAVE_PEERS
 #include "celldda_peers/peers.hpp"
 #endif
@@ -90,6 +93,12 @@ int parse_arguments(int argc, char** argv, TraceOptions& options) {
     }
     if (arg == "-h" || arg == "--help") {
       std::fputs(trace_usage, stdout);
+#ifdef CELLDDA_HAVE_GRIDS
+      std::printf("\n%s", grid_trace_usage);
+#else
+      std::puts("\n--grid FILE (tree queries on an OpenVDB or NanoVDB grid): not in this build "
+                "(built without OpenVDB and NanoVDB)");
+#endif
       return 0;
     }
     std::string value;
@@ -165,9 +174,26 @@ bool trace_ray(const TraceOptions& options, std::uint64_t n, const Ray<T>& ray) 
   return !counted.truncated;
 }
 
+// True when the arguments ask for a grid (--grid before any "--"): the tree queries.
+bool asks_for_grid(int argc, char** argv) {
+  for (int i = 0; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--") return false;
+    if (arg == "--grid" || arg.rfind("--grid=", 0) == 0) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 int run_trace(int argc, char** argv) {
+  if (asks_for_grid(argc, argv)) {
+#ifdef CELLDDA_HAVE_GRIDS
+    return run_grid_trace(argc, argv);
+#else
+    return bad_arguments("--grid needs a build with OpenVDB and NanoVDB; this one has neither", "");
+#endif
+  }
   TraceOptions options;
   const int stop = parse_arguments(argc, argv, options);
   if (stop >= 0) return stop;

@@ -59,3 +59,87 @@ foreach(bad "--convention;edge" "--precision;half" "--mode;magic" "--level;32" "
   tool_test(bad_arguments.${name} 2 ARGS trace ${bad} MATCH "celldda trace: ")
 endforeach()
 tool_test(unknown_command 2 ARGS untrace MATCH "unknown command")
+
+# `celldda scene` and `celldda trace --grid` (built with OpenVDB and NanoVDB): the scenes read
+# back and checked against what their help promises, byte-identical for one seed, and every
+# query on every scene grid checked by grid_trace_check.cpp against the oracle's brute force.
+if(TARGET celldda_scenes AND TARGET celldda_oracle_trees)
+  add_executable(celldda_grid_trace_check grid_trace_check.cpp)
+  target_link_libraries(celldda_grid_trace_check PRIVATE
+    celldda_oracle_trees celldda::nanovdb celldda_project_options)
+  set(grid_dir ${here}/grid)
+  set(scenes ${CMAKE_CURRENT_BINARY_DIR}/scenes)
+  set(tool_and_check -DTOOL=$<TARGET_FILE:celldda_tool> -DCHECK=$<TARGET_FILE:celldda_grid_trace_check>)
+  add_test(NAME tool.grid.fixtures COMMAND ${CMAKE_COMMAND} ${tool_and_check} -DDIR=${scenes} -DHERE=${grid_dir}
+    -P ${grid_dir}/make_fixtures.cmake)
+  set_tests_properties(tool.grid.fixtures PROPERTIES FIXTURES_SETUP grid_scenes)
+
+  include(${grid_dir}/scenes.cmake)
+  foreach(scene IN LISTS grid_scenes)
+    string(REPLACE "|" ";" fields "${scene}")
+    list(GET fields 0 name)
+    list(GET fields 1 kind)
+    list(GET fields 2 size)
+    list(GET fields 4 grids)
+    list(GET fields 5 spaces)
+    string(REPLACE "," ";" grids "${grids}")
+    string(REPLACE "," ";" spaces "${spaces}")
+    add_test(NAME tool.scene.${name}.reads_back COMMAND celldda_grid_trace_check check-scene ${kind} ${scenes}/${name}.vdb ${size})
+    set_tests_properties(tool.scene.${name}.reads_back PROPERTIES FIXTURES_REQUIRED grid_scenes)
+    foreach(grid IN LISTS grids)
+      foreach(space IN LISTS spaces)
+        foreach(query active active-whole first spans nodes)
+          set(test tool.grid.${name}.${grid}.${space}.${query})
+          add_test(NAME ${test} COMMAND ${CMAKE_COMMAND} ${tool_and_check} -DDIR=${scenes} -DSCENE=${name}
+            -DGRID=${grid} -DQUERY=${query} -DSPACE=${space} -P ${grid_dir}/check_queries.cmake)
+          set_tests_properties(${test} PROPERTIES FIXTURES_REQUIRED grid_scenes)
+        endforeach()
+      endforeach()
+    endforeach()
+  endforeach()
+  foreach(kind sphere-points point-clusters fog near-empty level-set-sphere)
+    add_test(NAME tool.scene.deterministic.${kind} COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:celldda_tool>
+      -DDIR=${CMAKE_CURRENT_BINARY_DIR}/deterministic -DKIND=${kind} -DSIZE=5 -P ${grid_dir}/deterministic.cmake)
+  endforeach()
+
+  # Every refusal: exit status 2, its message on stderr, nothing on stdout (name|message|arguments
+  # separated by ^).
+  set(fog ${scenes}/fog.vdb)
+  set(rays ${here}/long_ray.txt)
+  set(refusals
+    "missing_file|cannot open .*no-such\\.vdb|trace^--grid^no-such.vdb^${rays}"
+    "unreadable_file|cannot read .*long_ray\\.txt as an OpenVDB or NanoVDB file|trace^--grid^${rays}^${rays}"
+    "wrong_grid_name.vdb|holds no grid named 'nope'. its grids: 'density'|trace^--grid^${fog}^--grid-name^nope^${rays}"
+    "wrong_grid_name.nvdb|holds no grid named 'nope'. its grids: 'cluster_index', 'cluster_points'|trace^--grid^${scenes}/clusters.nvdb^--grid-name^nope^${rays}"
+    "several_grids|holds 2 grids .*choose one with --grid-name|trace^--grid^${scenes}/clusters.vdb^${rays}"
+    "unsupported_type.vdb|cannot read .*vec4\\.vdb.*unregistered|trace^--grid^${scenes}/vec4.vdb^${rays}"
+    "unsupported_type.nvdb|unsupported NanoVDB grid type Vec4f|trace^--grid^${scenes}/vec4.nvdb^${rays}"
+    "nonlinear_map|map \\(FrustumMap\\) is not linear: --world cannot trace it|trace^--grid^${scenes}/frustum.vdb^--world^${rays}"
+    "zero_crossing|--zero-crossing is not supported yet|trace^--grid^${fog}^--zero-crossing^${rays}"
+    "two_queries|give one of|trace^--grid^${fog}^--spans^--nodes^${rays}"
+    "tiles_without_active|--tiles goes with --active only|trace^--grid^${fog}^--spans^--tiles^whole^${rays}"
+    "mode_with_grid|--mode does not go with --grid|trace^--grid^${fog}^--mode^seed^${rays}"
+    "missing_rays_file|cannot open no-such-rays\\.txt|trace^--grid^${fog}^no-such-rays.txt"
+    "scene_anisotropic_points|sphere-points needs a uniform voxel size|scene^--kind^sphere-points^--voxel-size^1,1,2^-o^${scenes}/x.vdb"
+    "scene_anisotropic_level_set|level-set-sphere needs a uniform voxel size|scene^--kind^level-set-sphere^--voxel-size^1,2,1^-o^${scenes}/x.vdb"
+    "scene_size|--size for fog takes 1 to 128, not 129|scene^--kind^fog^--size^129^-o^${scenes}/x.vdb"
+    "scene_kind|--kind takes sphere-points.*not cube|scene^--kind^cube^-o^${scenes}/x.vdb"
+    "scene_no_output|--output is required|scene^--kind^fog"
+    "scene_bad_voxel|--voxel-size takes|scene^--kind^fog^--voxel-size^1,2^-o^${scenes}/x.vdb"
+    "scene_negative_voxel|the voxel size must be positive|scene^--kind^fog^--voxel-size^-1^-o^${scenes}/x.vdb"
+    "scene_unwritable|cannot write /no-such-dir/x\\.vdb|scene^--kind^fog^--size^2^-o^/no-such-dir/x.vdb"
+    "scene_unwritable.nvdb|cannot write /no-such-dir/x\\.nvdb|scene^--kind^fog^--size^2^--nanovdb^-o^/no-such-dir/x.nvdb")
+  foreach(refusal IN LISTS refusals)
+    string(REPLACE "|" ";" fields "${refusal}")
+    list(GET fields 0 name)
+    list(GET fields 1 message)
+    list(GET fields 2 command)
+    string(REPLACE "^" ";" command "${command}")
+    tool_test(grid_refuses.${name} 2 ARGS ${command} MATCH "${message}" EXPECTED ${grid_dir}/empty.txt)
+    set_tests_properties(tool.grid_refuses.${name} PROPERTIES FIXTURES_REQUIRED grid_scenes)
+  endforeach()
+  tool_test(scene_help 0 ARGS scene --help
+    MATCH "sphere-points.*point-clusters.*fog.*near-empty.*level-set-sphere.*--nanovdb.*--seed.*--voxel-size.*--translate")
+  tool_test(grid_trace_help 0 ARGS trace --help
+    MATCH "--grid FILE.*--active.*--first.*--spans.*--nodes.*--zero-crossing.*--world")
+endif()
