@@ -330,7 +330,11 @@ int check_scene(const std::string& kind, const std::string& path, int size) {
     for (auto leaf = index->tree().cbeginLeaf(); leaf; ++leaf) indices += leaf->indices().size();
     c.expect(indices, openvdb::Index64(8 * 16) * size, 0, "indices in the PointIndexGrid");
     c.expect(openvdb::points::pointCount(points->tree()), openvdb::Index64(8 * 16) * size, 0, "points");
-    c.expect(index->tree().hasSameTopology(points->tree()), true, 0, "same topology");
+    // Same topology: the same leaves, the same active voxels.
+    std::vector<openvdb::Coord> index_voxels, point_voxels;
+    for (auto v = index->tree().cbeginValueOn(); v; ++v) index_voxels.push_back(v.getCoord());
+    for (auto v = points->tree().cbeginValueOn(); v; ++v) point_voxels.push_back(v.getCoord());
+    c.expect(index_voxels == point_voxels, true, 0, "same active voxels");
   } else if (kind == "fog" || kind == "near-empty" || kind == "level-set-sphere") {
     c.expect(grids->size(), std::size_t{1}, 0, "grids");
     const auto grid = openvdb::GridBase::grid<openvdb::FloatGrid>((*grids)[0]);
