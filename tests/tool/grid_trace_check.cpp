@@ -139,8 +139,6 @@ bool read_answers(const std::string& path, std::vector<Answer>& answers) {
   return true;
 }
 
-double number(const std::string& text) { return std::strtod(text.c_str(), nullptr); }
-
 struct Checker {
   int differences = 0;
   template <class A, class B>
@@ -153,7 +151,6 @@ struct Checker {
 std::string coords(const Index3& v) {
   return std::to_string(v[0]) + " " + std::to_string(v[1]) + " " + std::to_string(v[2]);
 }
-std::string coords(const std::vector<std::string>& w) { return w.size() < 3 ? "?" : w[0] + " " + w[1] + " " + w[2]; }
 
 template <class T, class GridT>
 void check_ray(const GridT& grid, const std::string& query, Convention convention, celldda::Ray<T> ray,
