@@ -17,8 +17,12 @@
 #include "celldda/ray_error.hpp"
 #include "celldda/trace_text.hpp"
 #include "celldda/tree/tree_queries.hpp"
+#include "celldda/tree/zero_crossing.hpp"
+#include "celldda/world/world_tree.hpp"
 #include "celldda_nanovdb/tree_view.hpp"
+#include "celldda_nanovdb/world.hpp"
 #include "celldda_openvdb/tree_view.hpp"
+#include "celldda_openvdb/world.hpp"
 #include "grid_file.hpp"
 #include "line_reader.hpp"
 
@@ -43,14 +47,18 @@ const char* const grid_trace_usage =
     "  --spans          the maximal intervals in active space: 't_enter t_exit'\n"
     "  --nodes          every block the walk examines, in time order, every tree level:\n"
     "                   'i j k t_enter t_exit L child|active|inactive' (L: log2 of its edge)\n"
-    "  --zero-crossing  not supported yet (exit status 2)\n"
+    "  --zero-crossing  the first zero crossing of a level set (contract section 9): the\n"
+    "                   first active voxel whose value's sign is opposite to the value\n"
+    "                   where the ray starts: 'ray n 1' and 'i j k t_enter t_exit', or\n"
+    "                   'ray n 0' (none, or a start value of +-0 or NaN); scalar grids only\n"
     "  --grid-name NAME the grid to trace; needed when FILE holds several (the message\n"
     "                   lists them)\n"
-    "  --world          the rays are in world space: each is taken to index space as\n"
-    "                   OpenVDB's Ray::worldToIndex does (origin through the inverse map,\n"
-    "                   direction through the inverse Jacobian, in double, not normalised;\n"
-    "                   t0, t1 kept), then traced exactly; exactness holds for that index-\n"
-    "                   space ray, not for the world ray. Linear maps only.\n"
+    "  --world          the rays are in world space. An axis-aligned map (scale and\n"
+    "                   translation): traced exactly in world space, each voxel's world box\n"
+    "                   from the map in real arithmetic (contract section 10). Another\n"
+    "                   linear map: each ray is taken to index space as the grid's library\n"
+    "                   does (in double, the direction not normalised; t0, t1 kept) and\n"
+    "                   exactness holds for that index-space ray. A frustum is refused.\n"
     "Without --world the rays are in index space and the grid's transform is not used.\n"
     "Grid types: OpenVDB Float, Double, Int32, Int64, Bool, Mask, Vec3f, Vec3d, Vec3i,\n"
     "PointIndex and PointData grids (level sets and fog volumes among them); NanoVDB float,\n"
@@ -166,8 +174,6 @@ int parse_arguments(int argc, char** argv, GridTraceOptions& options) {
   if (queries > 1) return bad_arguments("give one of --active, --first, --spans, --nodes, --zero-crossing");
   if (options.tiles == tree::Tiles::whole && options.query != Query::active)
     return bad_arguments("--tiles goes with --active only");
-  if (options.query == Query::zero_crossing)
-    return fail("--zero-crossing is not supported yet: the zero-crossing query has not landed in this build");
   if (options.inputs.empty()) options.inputs.push_back("-");
   return -1;
 }
@@ -199,27 +205,45 @@ void print(const GridTraceOptions&, const tree::NodeVisit<T>& v) {
               v.level, state_name(v.state));
 }
 
-// Runs the query, calling sink(entry) for each entry until it returns false.
+// Runs the query, calling sink(entry) for each entry until it returns false: the world-space
+// query through `map` when there is one, else the index-space one.
 template <class T, class View, class Sink>
-tree::QueryResult run_query(const View& view, const Ray<T>& ray, const GridTraceOptions& options, Sink&& sink) {
+tree::QueryResult run_query(const View& view, const world::AxisMap* map, const Ray<T>& ray,
+                            const GridTraceOptions& options, Sink&& sink) {
+  const Convention c = options.convention;
   switch (options.query) {
-    case Query::spans: return tree::for_each_span(view, ray, options.convention, sink);
-    case Query::nodes: return tree::for_each_node(view, ray, options.convention, sink);
+    case Query::spans:
+      return map ? tree::for_each_span(view, *map, ray, c, sink) : tree::for_each_span(view, ray, c, sink);
+    case Query::nodes:
+      return map ? tree::for_each_node(view, *map, ray, c, sink) : tree::for_each_node(view, ray, c, sink);
     case Query::active:
     case Query::first:
-    case Query::zero_crossing: break;
+      break;
+    case Query::zero_crossing: {  // the crossing voxel, if any, as the query's one entry
+      if constexpr (tree::has_values_v<View>) {
+        const auto crossing =
+            map ? tree::first_zero_crossing(view, *map, ray, c) : tree::first_zero_crossing(view, ray, c);
+        if (crossing.outcome == tree::CrossingOutcome::found) sink(crossing.crossing.entry);
+        return {crossing.error};
+      } else {
+        return {RayError::none};  // refused before the first ray (answer_all)
+      }
+    }
   }
-  return tree::for_each_active(view, ray, options.convention, options.tiles, sink);
+  return map ? tree::for_each_active(view, *map, ray, c, options.tiles, sink)
+             : tree::for_each_active(view, ray, c, options.tiles, sink);
 }
 
 // Prints one ray's answer; true when it was answered whole. The header carries the count,
 // so a first pass counts and a second prints (a long answer streams instead of being stored).
 template <class T, class View>
-bool answer_ray(const View& view, const Ray<T>& ray, const GridTraceOptions& options, std::uint64_t n) {
-  const std::uint64_t cap = options.query == Query::first ? 1 : options.max_cells;
+bool answer_ray(const View& view, const world::AxisMap* map, const Ray<T>& ray, const GridTraceOptions& options,
+                std::uint64_t n) {
+  const bool single = options.query == Query::first || options.query == Query::zero_crossing;
+  const std::uint64_t cap = single ? 1 : options.max_cells;
   std::uint64_t count = 0;
   bool more = false;
-  const tree::QueryResult counted = run_query(view, ray, options, [&](const auto&) {
+  const tree::QueryResult counted = run_query(view, map, ray, options, [&](const auto&) {
     if (count == cap) {
       more = true;
       return false;
@@ -231,10 +255,10 @@ bool answer_ray(const View& view, const Ray<T>& ray, const GridTraceOptions& opt
     text::print_error(stdout, n, describe(counted.error));
     return false;
   }
-  const bool truncated = more && options.query != Query::first;  // --first asks for one entry
+  const bool truncated = more && !single;  // --first and --zero-crossing ask for one entry
   text::print_header(stdout, n, count, truncated);
   std::uint64_t printed = 0;
-  run_query(view, ray, options, [&](const auto& entry) {
+  run_query(view, map, ray, options, [&](const auto& entry) {
     if (printed == count) return false;
     print(options, entry);
     ++printed;
@@ -243,37 +267,33 @@ bool answer_ray(const View& view, const Ray<T>& ray, const GridTraceOptions& opt
   return !truncated;
 }
 
-// Index space from world space, as OpenVDB's math::Ray::worldToIndex does, without its
-// normalisation of the direction (so t keeps its meaning): the origin through the inverse
-// map, the direction through the inverse Jacobian, in double.
-struct ToIndex {
-  const openvdb::math::MapBase* openvdb_map = nullptr;
-  const nanovdb::Map* nanovdb_map = nullptr;
-
-  void apply(std::array<double, 8>& v) const {
-    std::array<double, 3> o{}, d{};
-    if (openvdb_map != nullptr) {
-      const openvdb::Vec3d io = openvdb_map->applyInverseMap(openvdb::Vec3d(v[0], v[1], v[2]));
-      const openvdb::Vec3d id = openvdb_map->applyInverseJacobian(openvdb::Vec3d(v[3], v[4], v[5]));
-      o = {io[0], io[1], io[2]};
-      d = {id[0], id[1], id[2]};
-    } else {
-      const nanovdb::Vec3d io = nanovdb_map->applyInverseMap(nanovdb::Vec3d(v[0], v[1], v[2]));
-      const nanovdb::Vec3d id = nanovdb_map->applyInverseJacobian(nanovdb::Vec3d(v[3], v[4], v[5]));
-      o = {io[0], io[1], io[2]};
-      d = {id[0], id[1], id[2]};
-    }
-    for (int a = 0; a < 3; ++a) {
-      v[a] = o[a];
-      v[3 + a] = d[a];
-    }
-  }
+// How the rays of the input are traced: in index space, or as world rays, either exactly
+// through an axis-aligned map or taken to index space by the grid's library (to_index).
+struct RaySpace {
+  bool world = false;
+  world::AxisMap exact_map;  ///< used when world and axis_aligned
+  bool axis_aligned = false;
 };
 
-// Reads every ray of the inputs and answers it through `view`.
-template <class View>
-int answer_all(const View& view, const GridTraceOptions& options, const ToIndex* to_index,
+// Reads every ray of the inputs and answers it through `view`; to_index(world_ray, index_ray)
+// is the grid library's world-to-index map of a ray (used for world rays without an
+// axis-aligned map).
+template <class View, class ToIndex>
+int answer_all(const View& view, const GridTraceOptions& options, const RaySpace& space, ToIndex&& to_index,
                std::vector<std::unique_ptr<LineReader>>& readers) {
+  if constexpr (!tree::has_values_v<View>) {
+    if (options.query == Query::zero_crossing)
+      return fail("--zero-crossing needs a grid of scalar values (float, double, int32, int64)");
+  }
+  const world::AxisMap* map = space.world && space.axis_aligned ? &space.exact_map : nullptr;
+  const auto answer = [&](auto ray, std::uint64_t n) {
+    if (space.world && !space.axis_aligned) {
+      decltype(ray) index = ray;
+      to_index(ray, index);
+      ray = index;
+    }
+    return answer_ray(view, map, ray, options, n);
+  };
   static char output_buffer[1 << 16];
   std::setvbuf(stdout, output_buffer, _IOFBF, sizeof output_buffer);
   bool all_whole = true;
@@ -288,11 +308,10 @@ int answer_all(const View& view, const GridTraceOptions& options, const ToIndex*
         text::print_error(stdout, n, text::unreadable_reason);
         all_whole = false;
       } else {
-        if (to_index != nullptr) to_index->apply(values);
         if (options.precision == text::Precision::float32)
-          all_whole = answer_ray(view, text::to_ray<float>(values), options, n) && all_whole;
+          all_whole = answer(text::to_ray<float>(values), n) && all_whole;
         else
-          all_whole = answer_ray(view, text::to_ray<double>(values), options, n) && all_whole;
+          all_whole = answer(text::to_ray<double>(values), n) && all_whole;
       }
       ++n;
     }
@@ -353,21 +372,36 @@ int run_grid_trace(int argc, char** argv) {
   if (!load_grid(options.grid_path, options.grid_name, grid, error)) return fail(error);
   const std::string where = options.grid_path + ", grid '" + grid.name + "'";
 
-  ToIndex to_index;
+  // The map, for world rays: exact when axis-aligned, the library's own transform when another
+  // linear map, refused when not linear or out of the exact path's validated range.
+  const auto space_of = [&](const auto& world, RaySpace& space) {
+    space.world = options.world;
+    if (!options.world || world.error == world::MapError::not_axis_aligned) return true;
+    if (world.error != world::MapError::none) return false;
+    space.axis_aligned = true;
+    space.exact_map = world.map;
+    return true;
+  };
+  RaySpace space;
   if (grid.openvdb_grid) {
     const openvdb::math::Transform& transform = grid.openvdb_grid->transform();
-    if (options.world && !transform.isLinear())
-      return fail(where + ": its map (" + transform.mapType() + ") is not linear: --world cannot trace it");
-    to_index.openvdb_map = transform.baseMap().get();
+    const vdb::World world = vdb::world_of(transform);
+    if (!space_of(world, space))
+      return fail(where + ": its map (" + transform.mapType() + ") cannot be traced with --world: " +
+                  world::describe(world.error));
     const int status = SupportedOpenVdbGrids::visit(*grid.openvdb_grid, [&](const auto& typed) {
-      return answer_all(vdb::view_of(typed), options, options.world ? &to_index : nullptr, readers);
+      const auto to_index = [&](const auto& ray, auto& index) { vdb::index_ray(transform, ray, index); };
+      return answer_all(vdb::view_of(typed), options, space, to_index, readers);
     });
     if (status == -1) return fail(where + ": unsupported grid type " + grid.openvdb_grid->type());
     return status;
   }
   const int status = visit_nanovdb(grid.nanovdb_grid, [&](const auto& typed) {
-    to_index.nanovdb_map = &typed.map();  // NanoVDB's maps are affine: no map to refuse
-    return answer_all(nano::view_of(typed), options, options.world ? &to_index : nullptr, readers);
+    const nano::World world = nano::world_of(typed);
+    if (!space_of(world, space))
+      return fail(where + ": its map cannot be traced with --world: " + std::string(world::describe(world.error)));
+    const auto to_index = [&](const auto& ray, auto& index) { nano::index_ray(typed, ray, index); };
+    return answer_all(nano::view_of(typed), options, space, to_index, readers);
   });
   if (status == -1)
     return fail(where + ": unsupported NanoVDB grid type " + nanovdb::toStr(grid.nanovdb_grid.gridMetaData()->gridType()));

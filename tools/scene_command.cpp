@@ -1,5 +1,6 @@
 #include "scene_command.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <cmath>
@@ -30,6 +31,8 @@ const char* const scene_usage =
     "                    SIZE voxels around index 0. Default SIZE 32.\n"
     "  point-clusters    PointIndexGrid 'cluster_index' and PointDataGrid 'cluster_points'\n"
     "                    of the same points: 8 clusters of 16 SIZE points. Default 32.\n"
+    "                    The .vdb file holds 'cluster_points' only: OpenVDB 10.0 cannot\n"
+    "                    read a PointIndexGrid back from a file (OpenVDB issue #1660).\n"
     "  fog               FloatGrid 'density' (fog volume): a ball of radius SIZE (density 1\n"
     "                    inside SIZE/2, pruned into tiles), active tiles of every level on\n"
     "                    the +x axis (y, z in [0, 8)): 8^3 at x = 1024, 128^3 at x = 1152,\n"
@@ -163,9 +166,18 @@ int run_scene(int argc, char** argv) {
   std::string grid_list;
   try {
     openvdb::initialize();
-    const openvdb::GridPtrVec grids = scenes::make_scene(kind, options);
-    if (nanovdb) scenes::write_nvdb(output, grids);
-    else scenes::write_vdb(output, grids, options.seed);
+    openvdb::GridPtrVec grids = scenes::make_scene(kind, options);
+    if (nanovdb) {
+      scenes::write_nvdb(output, grids);
+    } else {
+      // OpenVDB 10.0 writes a PointIndexGrid it cannot read back (bad_alloc in its leaves'
+      // readBuffers, OpenVDB issue #1660): the .vdb leaves it out rather than hold a grid that
+      // no reader can load.
+      grids.erase(std::remove_if(grids.begin(), grids.end(),
+                                 [](const openvdb::GridBase::Ptr& g) { return g->isType<openvdb::tools::PointIndexGrid>(); }),
+                  grids.end());
+      scenes::write_vdb(output, grids, options.seed);
+    }
     for (const auto& grid : grids)
       grid_list += (grid_list.empty() ? "" : ",") + grid->getName() + ":" + grid->type();
   } catch (const std::exception& e) {

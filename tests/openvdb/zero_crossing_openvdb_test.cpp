@@ -19,6 +19,7 @@
 #include "celldda_openvdb/tree_view.hpp"
 #include "support/level_set_spheres.hpp"
 #include "support/zero_crossing_check.hpp"
+#include "world/world_support.hpp"
 
 namespace celldda {
 namespace {
@@ -72,6 +73,33 @@ TEST(OpenVdbZeroCrossing, LevelSetSpheresAgainstTheReference) {
   EXPECT_GT(tally.found, tally.rays / 2);
   EXPECT_GT(tally.refined, tally.rays / 2);
   EXPECT_GT(tally.none, 0);  // some grazing rays pass outside the surface
+}
+
+// World rays (world_tree.hpp's overload) through random anisotropic maps over the same trees:
+// the reference traces the world line through the oracle's own exact map.
+TEST(OpenVdbZeroCrossing, WorldRaysThroughAnisotropicMapsAgainstTheReference) {
+  std::printf("seed %llu\n", static_cast<unsigned long long>(seed + 1));
+  std::mt19937_64 random(seed + 1);
+  CrossingTally tally;
+  for (const SphereSpec& spec : spheres) {
+    const Sphere sphere(spec);
+    const auto view = vdb::view_of(*sphere.grid);
+    for (RayKind kind : {RayKind::outside, RayKind::inside, RayKind::grazing})
+      for (int i = 0; i < 4; ++i) {
+        const world::AxisMap map = testing::random_map(random);
+        for (Convention convention : {Convention::cell, Convention::node}) {
+          testing::check_crossing(view, sphere.grid->tree(), nullptr,
+                                  testing::to_world(testing::sphere_ray<double>(random, sphere, kind), map),
+                                  convention, tally, &map);
+          testing::check_crossing(view, sphere.grid->tree(), nullptr,
+                                  testing::to_world(testing::sphere_ray<float>(random, sphere, kind), map),
+                                  convention, tally, &map);
+          if (::testing::Test::HasFailure()) return;
+        }
+      }
+  }
+  std::printf("%d world rays: %d crossings, %d without\n", tally.rays, tally.found, tally.none);
+  EXPECT_GT(tally.found, tally.rays / 2);
 }
 
 // A ray starting at a voxel whose value is +-0 or NaN searches nothing: no sign to differ from.

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "celldda/tree/zero_crossing.hpp"
+#include "celldda/world/world_tree.hpp"
 #include "celldda_oracle_trees/tree_reference.hpp"
 #include "support/level_set_spheres.hpp"
 #include "support/trace_list.hpp"
@@ -43,19 +44,23 @@ bool same_entry(const tree::ActiveEntry<T>& got, const oracle::ExactEntry& want)
 
 /// The crossing through `view` against the reference over `tree` (the tree the view shows, or
 /// its source), and, with a sphere, the refined hit against its distance. Returns the crossing.
+/// With `map` the ray is a world ray through it (world_tree.hpp's overload; no refinement).
 template <class T, class View, class TreeT>
 tree::ZeroCrossing<T, typename View::Value> check_crossing(const View& view, const TreeT& tree,
                                                            const Sphere* sphere, const Ray<T>& ray,
-                                                           Convention convention, CrossingTally& tally) {
+                                                           Convention convention, CrossingTally& tally,
+                                                           const world::AxisMap* map = nullptr) {
   using tree::CrossingOutcome;
-  const std::string what = crossing_label(ray, convention);
-  const auto got = tree::first_zero_crossing(view, ray, convention);
+  const std::string what = (map != nullptr ? "world " : "") + crossing_label(ray, convention);
+  const auto got = map != nullptr ? tree::first_zero_crossing(view, *map, ray, convention)
+                                  : tree::first_zero_crossing(view, ray, convention);
   ++tally.rays;
   constexpr T largest = std::numeric_limits<T>::max();
   const double t0 = std::max<double>(ray.t0, -largest), t1 = std::min<double>(ray.t1, largest);
   const oracle::trees::TreeReference<TreeT> reference(
       tree, {ray.origin[0], ray.origin[1], ray.origin[2], ray.direction[0], ray.direction[1], ray.direction[2]}, t0,
-      t1, convention);
+      t1, convention,
+      map != nullptr ? oracle::WorldMap{map->translation(), map->scale()} : oracle::WorldMap{});
   const auto want = reference.zero_crossing(reference.active_voxels());
   EXPECT_EQ(got.error, RayError::none) << what;
   EXPECT_EQ(got.outcome != CrossingOutcome::missed, want.started) << what;
@@ -80,6 +85,7 @@ tree::ZeroCrossing<T, typename View::Value> check_crossing(const View& view, con
     EXPECT_TRUE(same_entry(got.before.entry, want.before)) << what << ": before";
     EXPECT_EQ(got.before.value, want.before_value) << what;
   }
+  if (map != nullptr) return got;
   const tree::RefinedHit hit = tree::refine_crossing(got, ray, convention);
   const double s_b = std::clamp(0.5 * got.crossing.entry.t_enter + 0.5 * got.crossing.entry.t_exit,
                                 static_cast<double>(got.crossing.entry.t_enter),

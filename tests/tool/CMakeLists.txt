@@ -88,7 +88,11 @@ if(TARGET celldda_scenes AND TARGET celldda_oracle_trees)
     set_tests_properties(tool.scene.${name}.reads_back PROPERTIES FIXTURES_REQUIRED grid_scenes)
     foreach(grid IN LISTS grids)
       foreach(space IN LISTS spaces)
-        foreach(query active active-whole first spans nodes)
+        set(queries active active-whole first spans nodes)
+        if(grid MATCHES "^(density|surface)$")  # scalar grids
+          list(APPEND queries zero-crossing)
+        endif()
+        foreach(query IN LISTS queries)
           set(test tool.grid.${name}.${grid}.${space}.${query})
           add_test(NAME ${test} COMMAND ${CMAKE_COMMAND} ${tool_and_check} -DDIR=${scenes} -DSCENE=${name}
             -DGRID=${grid} -DQUERY=${query} -DSPACE=${space} -P ${grid_dir}/check_queries.cmake)
@@ -96,6 +100,14 @@ if(TARGET celldda_scenes AND TARGET celldda_oracle_trees)
         endforeach()
       endforeach()
     endforeach()
+  endforeach()
+  # A rotated grid (written by the checker): world rays through OpenVDB's own map to index space.
+  # (Its NanoVDB copy maps rays by NanoVDB's formula, which the checker does not reproduce.)
+  foreach(query active active-whole first spans nodes zero-crossing)
+    set(test tool.grid.rotated.rotated.world.${query})
+    add_test(NAME ${test} COMMAND ${CMAKE_COMMAND} ${tool_and_check} -DDIR=${scenes} -DSCENE=rotated
+      -DGRID=rotated -DQUERY=${query} -DSPACE=world -DFORMATS=vdb -P ${grid_dir}/check_queries.cmake)
+    set_tests_properties(${test} PROPERTIES FIXTURES_REQUIRED grid_scenes)
   endforeach()
   foreach(kind sphere-points point-clusters fog near-empty level-set-sphere)
     add_test(NAME tool.scene.deterministic.${kind} COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:celldda_tool>
@@ -111,11 +123,11 @@ if(TARGET celldda_scenes AND TARGET celldda_oracle_trees)
     "unreadable_file|cannot read .*long_ray\\.txt as an OpenVDB or NanoVDB file|trace^--grid^${rays}^${rays}"
     "wrong_grid_name.vdb|holds no grid named 'nope'. its grids: 'density'|trace^--grid^${fog}^--grid-name^nope^${rays}"
     "wrong_grid_name.nvdb|holds no grid named 'nope'. its grids: 'cluster_index', 'cluster_points'|trace^--grid^${scenes}/clusters.nvdb^--grid-name^nope^${rays}"
-    "several_grids|holds 2 grids .*choose one with --grid-name|trace^--grid^${scenes}/clusters.vdb^${rays}"
-    "unsupported_type.vdb|cannot read .*vec4\\.vdb.*unregistered|trace^--grid^${scenes}/vec4.vdb^${rays}"
+    "several_grids|holds 2 grids .*choose one with --grid-name|trace^--grid^${scenes}/clusters.nvdb^${rays}"
+    "unsupported_type.vdb|cannot read .*vec4\\.vdb.*Tree_vec4s_5_4_3 is not registered|trace^--grid^${scenes}/vec4.vdb^${rays}"
     "unsupported_type.nvdb|unsupported NanoVDB grid type Vec4f|trace^--grid^${scenes}/vec4.nvdb^${rays}"
-    "nonlinear_map|map \\(FrustumMap\\) is not linear: --world cannot trace it|trace^--grid^${scenes}/frustum.vdb^--world^${rays}"
-    "zero_crossing|--zero-crossing is not supported yet|trace^--grid^${fog}^--zero-crossing^${rays}"
+    "nonlinear_map|map \\(NonlinearFrustumMap\\) cannot be traced with --world: map is not linear|trace^--grid^${scenes}/frustum.vdb^--world^${rays}"
+    "zero_crossing_points.vdb|--zero-crossing needs a grid of scalar values|trace^--grid^${scenes}/sphere.vdb^--zero-crossing^${rays}"
     "two_queries|give one of|trace^--grid^${fog}^--spans^--nodes^${rays}"
     "tiles_without_active|--tiles goes with --active only|trace^--grid^${fog}^--spans^--tiles^whole^${rays}"
     "mode_with_grid|--mode does not go with --grid|trace^--grid^${fog}^--mode^seed^${rays}"

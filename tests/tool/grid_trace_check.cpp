@@ -3,8 +3,12 @@
 //   make-rays      prints seeded rays aimed at the grid's active voxels (index or world space);
 //   check          compares the tool's output for those rays with the oracle's brute force
 //                  (oracle/trees: the oracle's exact traversal filtered by OpenVDB's isValueOn);
+//                  world rays through an axis-aligned map are traced by the oracle in world
+//                  space (its own exact map, read from OpenVDB's affine matrix), through any
+//                  other linear map taken to index space as OpenVDB does;
 //   check-scene    checks what `celldda scene --help` promises of a kind's grids;
-//   write-unusable writes grids the tool must refuse (a frustum map, an unregistered type).
+//   write-special  writes a rotated grid (a linear map that is not axis-aligned) and grids the
+//                  tool must refuse (a frustum map, an unregistered type).
 // Exit status 0 when every check holds, 1 on a difference (printed), 2 on bad input.
 #include <algorithm>
 #include <array>
@@ -18,6 +22,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <nanovdb/util/IO.h>
@@ -41,9 +46,9 @@ int usage() {
   std::fputs(
       "usage: celldda_grid_trace_check make-rays FILE GRID COUNT SEED index|world\n"
       "       celldda_grid_trace_check check FILE GRID QUERY CONVENTION PRECISION index|world RAYS OUTPUT\n"
-      "         QUERY: active, active-whole, first, spans, nodes\n"
+      "         QUERY: active, active-whole, first, spans, nodes, zero-crossing\n"
       "       celldda_grid_trace_check check-scene KIND FILE SIZE\n"
-      "       celldda_grid_trace_check write-unusable DIR\n",
+      "       celldda_grid_trace_check write-special DIR\n",
       stderr);
   return 2;
 }
@@ -152,16 +157,31 @@ std::string coords(const Index3& v) {
   return std::to_string(v[0]) + " " + std::to_string(v[1]) + " " + std::to_string(v[2]);
 }
 
+// The oracle's exact map of an axis-aligned transform (x_a = m(3, a) + m(a, a) u_a in OpenVDB's
+// row-vector affine matrix), or false for any other map.
+bool exact_world_map(const openvdb::math::Transform& transform, celldda::oracle::WorldMap& map) {
+  if (!transform.isLinear()) return false;
+  const openvdb::Mat4d m = transform.baseMap()->getAffineMap()->getMat4();
+  for (int r = 0; r < 3; ++r)
+    for (int col = 0; col < 3; ++col)
+      if (r != col && m(r, col) != 0) return false;
+  for (int a = 0; a < 3; ++a) {
+    map.scale[a] = m(a, a);
+    map.translation[a] = m(3, a);
+  }
+  return true;
+}
+
 template <class T, class GridT>
 void check_ray(const GridT& grid, const std::string& query, Convention convention, celldda::Ray<T> ray,
-               const Answer& answer, std::uint64_t n, Checker& c) {
+               const celldda::oracle::WorldMap& map, const Answer& answer, std::uint64_t n, Checker& c) {
   using TreeT = typename GridT::TreeType;
   const auto& tree = grid.tree();
   constexpr T largest = std::numeric_limits<T>::max();
   const double t0 = std::max<double>(ray.t0, -largest), t1 = std::min<double>(ray.t1, largest);
   const TreeReference<TreeT> reference(
       tree, {ray.origin[0], ray.origin[1], ray.origin[2], ray.direction[0], ray.direction[1], ray.direction[2]}, t0,
-      t1, convention);
+      t1, convention, map);
   const auto active = reference.active_voxels();
   // The expected lines, as text to compare word for word, with times as %a of the rounded
   // exact times (so a float time is compared as the float it is).
@@ -205,6 +225,16 @@ void check_ray(const GridT& grid, const std::string& query, Convention conventio
       last_origin = origin;
       last_level = level;
       in_tile = true;
+    }
+  } else if (query == "zero-crossing") {
+    if constexpr (std::is_floating_point_v<typename GridT::ValueType>) {
+      const auto crossing = reference.zero_crossing(active);
+      if (crossing.found)
+        want.push_back(coords(crossing.crossing.ijk) + " " + time(crossing.crossing.t_enter) + " " +
+                       time(crossing.crossing.t_exit));
+    } else {
+      c.expect(std::string("a scalar grid"), std::string(grid.type()), n, "zero crossing");
+      return;
     }
   } else if (query == "spans") {
     for (const auto& s : reference.spans(active)) want.push_back(time(s.t_enter) + " " + time(s.t_exit));
@@ -267,7 +297,9 @@ int check(const GridT& grid, const std::string& query, Convention convention, bo
       std::cout << "ray " << n << ": no answer\n";
       return 1;
     }
-    if (world) {  // what OpenVDB's Ray::worldToIndex does, without normalising the direction
+    celldda::oracle::WorldMap exact_map;  // the identity (index space) unless set for world rays
+    // Another linear map: what OpenVDB's Ray::worldToIndex does, without normalising the direction.
+    if (world && !exact_world_map(grid.transform(), exact_map)) {
       const auto& map = *grid.transform().baseMap();
       const openvdb::Vec3d o = map.applyInverseMap(openvdb::Vec3d(v[0], v[1], v[2]));
       const openvdb::Vec3d d = map.applyInverseJacobian(openvdb::Vec3d(v[3], v[4], v[5]));
@@ -277,9 +309,9 @@ int check(const GridT& grid, const std::string& query, Convention convention, bo
       }
     }
     if (float_rays)
-      check_ray(grid, query, convention, celldda::text::to_ray<float>(v), answers[n], n, c);
+      check_ray(grid, query, convention, celldda::text::to_ray<float>(v), exact_map, answers[n], n, c);
     else
-      check_ray(grid, query, convention, celldda::text::to_ray<double>(v), answers[n], n, c);
+      check_ray(grid, query, convention, celldda::text::to_ray<double>(v), exact_map, answers[n], n, c);
     ++n;
   }
   if (n != answers.size()) {
@@ -318,20 +350,14 @@ int check_scene(const std::string& kind, const std::string& path, int size) {
     }
     c.expect(worst < 1e-5, true, 0, "distance from the sphere " + std::to_string(worst));
   } else if (kind == "point-clusters") {
-    c.expect(grids->size(), std::size_t{2}, 0, "grids");
-    const auto index = openvdb::GridBase::grid<openvdb::tools::PointIndexGrid>((*grids)[0]);
-    const auto points = openvdb::GridBase::grid<openvdb::points::PointDataGrid>((*grids)[1]);
-    c.expect(index != nullptr && points != nullptr, true, 0, "a PointIndexGrid and a PointDataGrid");
-    if (!index || !points) return 1;
-    openvdb::Index64 indices = 0;
-    for (auto leaf = index->tree().cbeginLeaf(); leaf; ++leaf) indices += leaf->indices().size();
-    c.expect(indices, openvdb::Index64(8 * 16) * size, 0, "indices in the PointIndexGrid");
+    // The .vdb holds the PointDataGrid only (OpenVDB 10.0 cannot read a PointIndexGrid file
+    // back, issue #1660); its points are the generator's, one per index of the index grid.
+    c.expect(grids->size(), std::size_t{1}, 0, "grids");
+    const auto points = openvdb::GridBase::grid<openvdb::points::PointDataGrid>((*grids)[0]);
+    c.expect(points != nullptr, true, 0, "a PointDataGrid");
+    if (!points) return 1;
+    c.expect(points->getName(), std::string("cluster_points"), 0, "name");
     c.expect(openvdb::points::pointCount(points->tree()), openvdb::Index64(8 * 16) * size, 0, "points");
-    // Same topology: the same leaves, the same active voxels.
-    std::vector<openvdb::Coord> index_voxels, point_voxels;
-    for (auto v = index->tree().cbeginValueOn(); v; ++v) index_voxels.push_back(v.getCoord());
-    for (auto v = points->tree().cbeginValueOn(); v; ++v) point_voxels.push_back(v.getCoord());
-    c.expect(index_voxels == point_voxels, true, 0, "same active voxels");
   } else if (kind == "fog" || kind == "near-empty" || kind == "level-set-sphere") {
     c.expect(grids->size(), std::size_t{1}, 0, "grids");
     const auto grid = openvdb::GridBase::grid<openvdb::FloatGrid>((*grids)[0]);
@@ -373,8 +399,20 @@ int check_scene(const std::string& kind, const std::string& path, int size) {
   return c.differences == 0 ? 0 : 1;
 }
 
-// A frustum-mapped FloatGrid and a grid of an unregistered type (Vec4f), OpenVDB and NanoVDB.
-int write_unusable(const std::string& dir) {
+// A rotated FloatGrid (a few leaves and a tile; rotation about two axes, scale, translation),
+// a frustum-mapped FloatGrid and a grid of an unregistered type (Vec4f), OpenVDB and NanoVDB.
+int write_special(const std::string& dir) {
+  // Background -1 and values of both signs, so that zero crossings are found.
+  auto rotated = openvdb::FloatGrid::create(-1.0f);
+  for (int i = -20; i < 20; i += 3) rotated->tree().setValueOn(openvdb::Coord(i, i / 2, -i), static_cast<float>(i));
+  rotated->tree().addTile(1, openvdb::Coord(32, 0, 0), 2.0f, true);
+  openvdb::math::Transform::Ptr transform = openvdb::math::Transform::createLinearTransform(0.3);
+  transform->postRotate(0.4, openvdb::math::X_AXIS);
+  transform->postRotate(-0.7, openvdb::math::Z_AXIS);
+  transform->postTranslate(openvdb::Vec3d(1.5, -2.25, 0.1));
+  rotated->setTransform(transform);
+  rotated->setName("rotated");
+  openvdb::io::File(dir + "/rotated.vdb").write(openvdb::GridCPtrVec{rotated});
   auto frustum = openvdb::FloatGrid::create(0.0f);
   frustum->tree().setValue(openvdb::Coord(1, 2, 3), 1.0f);
   frustum->setTransform(openvdb::math::Transform::createFrustumTransform(
@@ -414,7 +452,7 @@ int main(int argc, char** argv) {
       return visit(grid, [&](const auto& g) { return check(g, query, convention, float_rays, world, argv[8], argv[9]); });
     }
     if (mode == "check-scene" && argc == 5) return check_scene(argv[2], argv[3], std::atoi(argv[4]));
-    if (mode == "write-unusable" && argc == 3) return write_unusable(argv[2]);
+    if (mode == "write-special" && argc == 3) return write_special(argv[2]);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "celldda_grid_trace_check: %s\n", e.what());
     return 2;

@@ -111,6 +111,22 @@ struct CrossingSearch {
   bool gap() { return true; }
 };
 
+// The search along the ray's line on the lattice `line` (Line, or a world::WorldLine).
+template <class T, class View, class LineT>
+ZeroCrossing<T, typename View::Value> first_zero_crossing(const View& view, const Ray<T>& ray,
+                                                          Convention convention,
+                                                          const LineT& line) {
+  static_assert(has_values_v<View>,
+                "the zero crossing needs a view with values: a grid of scalar values (FloatGrid, "
+                "DoubleGrid, a level set), not a mask, bool, vector or point grid");
+  ZeroCrossing<T, typename View::Value> result;
+  TreeDDA<T, View, LineT> dda(view, ray, convention, Tiles::expanded, line);
+  result.error = dda.error();
+  CrossingSearch<T, View> search{view, result};
+  dda.run(search);
+  return result;
+}
+
 }  // namespace detail
 
 /// The first zero crossing along the ray (contract section 9): v0 is the value of the first
@@ -121,15 +137,7 @@ struct CrossingSearch {
 template <class T, class View>
 ZeroCrossing<T, typename View::Value> first_zero_crossing(const View& view, const Ray<T>& ray,
                                                           Convention convention) {
-  static_assert(has_values_v<View>,
-                "the zero crossing needs a view with values: a grid of scalar values (FloatGrid, "
-                "DoubleGrid, a level set), not a mask, bool, vector or point grid");
-  ZeroCrossing<T, typename View::Value> result;
-  TreeDDA<T, View> dda(view, ray, convention, Tiles::expanded);
-  result.error = dda.error();
-  detail::CrossingSearch<T, View> search{view, result};
-  dda.run(search);
-  return result;
+  return detail::first_zero_crossing(view, ray, convention, Line::of(ray, convention));
 }
 
 /// A hit refined inside the crossing interval, and its bound.

@@ -19,6 +19,7 @@
 #include "celldda/ray.hpp"
 #include "celldda/tree/instant.hpp"
 #include "celldda/tree/tree_queries.hpp"
+#include "celldda/tree/zero_crossing.hpp"
 #include "celldda/validate.hpp"
 #include "celldda/world/axis_map.hpp"
 #include "celldda/world/world_dda.hpp"
@@ -227,6 +228,18 @@ QueryResult for_each_node(const View& view, const world::AxisMap& map, const Ray
                           Convention convention, Sink&& sink) {
   return detail::for_each_node(view, ray, convention, world::WorldLine::of(ray, convention, map),
                                sink);
+}
+
+/// first_zero_crossing for a ray in world coordinates through `map`: the index-space voxels
+/// and values of section 9's rule, with the exact times of their world boxes. (refine_crossing
+/// and its bound are stated for index-space rays only.)
+template <class T, class View>
+ZeroCrossing<T, typename View::Value> first_zero_crossing(const View& view,
+                                                          const world::AxisMap& map,
+                                                          const Ray<T>& ray,
+                                                          Convention convention) {
+  return detail::first_zero_crossing(view, ray, convention,
+                                     world::WorldLine::of(ray, convention, map));
 }
 
 }  // namespace celldda::tree
