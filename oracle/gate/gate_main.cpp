@@ -1,8 +1,9 @@
 // celldda-gate: the differential gate. Traces a seeded corpus with every candidate (celldda's
 // modes, OpenVDB's and NanoVDB's traversals, outside programs through the trace text format),
 // compares each answer with the exact oracle, prints a summary per candidate and category,
-// writes it as Markdown, JSON and JUnit, shrinks failing rays, and exits non-zero when a
-// required candidate differs.
+// writes it as Markdown, JSON and JUnit, shrinks failing rays, then runs the tree stage
+// (tree_stage.hpp: the tree queries on the built-in scenes against the brute force), and exits
+// non-zero when a required candidate or the tree stage differs.
 #include <unistd.h>
 
 #include <algorithm>
@@ -32,6 +33,7 @@
 #include "gate_corpus.hpp"
 #include "shrink.hpp"
 #include "tally.hpp"
+#include "tree_stage.hpp"
 
 #ifdef CELLDDA_HAVE_PEERS
 #define PEER_MODES ",\n                  openvdb-dda,nanovdb-dda,nanovdb-hdda"
@@ -52,9 +54,11 @@ const char* const usage =
     "3, 7). The candidates are celldda's modes, OpenVDB's and NanoVDB's traversals (linked\n"
     "in), and outside programs that speak the trace text format (--candidate). Prints a\n"
     "table per candidate and category, writes it to DIR/gate-summary.md and\n"
-    "DIR/gate-summary.json, shrinks failing rays and prints them, and exits 1 when a\n"
-    "required candidate differs from the oracle on any ray, crashed, hung or printed\n"
-    "answers for no ray (0 otherwise, 2 for bad arguments).\n"
+    "DIR/gate-summary.json, shrinks failing rays and prints them. Then the tree stage\n"
+    "(--tree-rays) checks the library's tree queries on the built-in scenes against the\n"
+    "oracle's brute force. Exits 1 when a required candidate differs from the oracle on\n"
+    "any ray, crashed, hung or printed answers for no ray, or the tree stage finds a\n"
+    "difference (0 otherwise, 2 for bad arguments).\n"
     "\n"
     "options:\n"
     "  --rays N        rays to check (default 1000000)\n"
@@ -88,6 +92,15 @@ const char* const usage =
     "  --cases PATH    also replay the hard cases in PATH (a file, or a folder of *.txt),\n"
     "                  each in both conventions, both precisions and levels 0, 3, 7;\n"
     "                  repeatable; with --rays 0 only the cases run\n"
+    "  --tree-rays N   the tree stage: every tree query of the library on the built-in\n"
+    "                  scenes (celldda scene's kinds), N seeded rays per scene grid in index\n"
+    "                  space and N in world space, each in both conventions and precisions\n"
+    "                  through both adapters (OpenVDB, NanoVDB), compared with the oracle's\n"
+    "                  brute force; any difference fails the gate (default 2000; 0: off)\n"
+    "  --tree-kinds LIST  the scene kinds the tree stage builds (default: all)\n"
+    "  --tree-corrupt QUERY  testing the gate: the library's first item of QUERY (active,\n"
+    "                  active-whole, first, spans, nodes, zero-crossing) is nudged by one\n"
+    "                  ulp before the comparison, which must then fail\n"
     "  --out DIR       where the summaries and the candidates' standard error go\n"
     "                  (default gate)\n"
     "  --quiet         no progress bar\n"
@@ -110,6 +123,7 @@ struct Options {
   std::uint64_t max_cells = 200000;
   std::string out = "gate";
   std::vector<std::string> cases;
+  TreeStageOptions tree;  // its seed and threads are the run's
   bool quiet = false;
   bool has_outside() const {
     for (const Candidate& c : candidates)
@@ -193,7 +207,14 @@ int parse(int argc, char** argv, Options& o) {
     else if (arg == "--save-failures" && *value != '\0') o.save_failures = value;
     else if (arg == "--out") o.out = value;
     else if (arg == "--cases") o.cases.push_back(value);
-    else if (arg == "--modes") modes = split(value);
+    else if (arg == "--tree-rays" && numeric) o.tree.rays = static_cast<std::uint64_t>(number);
+    else if (arg == "--tree-kinds") o.tree.kinds = split(value);
+    else if (arg == "--tree-corrupt") {
+      const auto& queries = tree_stage_queries();
+      if (std::find(queries.begin(), queries.end(), value) == queries.end())
+        return bad_arguments(std::string("--tree-corrupt takes a query name, not ") + value);
+      o.tree.corrupt = value;
+    } else if (arg == "--modes") modes = split(value);
     else if (arg == "--require") {
       o.required_given = true;
       for (const std::string& name : split(value)) o.required.push_back(name);
@@ -470,9 +491,18 @@ int run(const Options& o) {
                   (unsigned long long)o.candidates[c].outside.restarts, state.last_events[c].c_str());
     else if (!state.last_events[c].empty())
       std::printf("candidate %s misbehaved; last: %s\n", names[c].c_str(), state.last_events[c].c_str());
+  // The tree stage, after the corpus: its table and verdict, and its section of the summaries.
+  TreeStageOptions tree = o.tree;
+  tree.seed = o.seed;
+  tree.threads = o.threads;
+  const bool tree_ran = tree.rays > 0;
+  const TreeStageResult tree_result = tree_ran ? run_tree_stage(tree) : TreeStageResult{};
+  if (tree_ran) std::printf("\n%s", tree_stage_text(tree_result, tree).c_str());
   const std::string md = o.out + "/gate-summary.md", json = o.out + "/gate-summary.json";
-  if (!write_file(md, format_markdown(total, names, outside, "celldda differential gate")) ||
-      !write_file(json, format_json(total, names, o.seed, seconds)))
+  const std::string tree_md = tree_ran ? tree_stage_markdown(tree_result, tree) : "";
+  const std::string tree_json = tree_ran ? "\"tree_stage\": " + tree_stage_json(tree_result, tree) : "";
+  if (!write_file(md, format_markdown(total, names, outside, "celldda differential gate") + tree_md) ||
+      !write_file(json, format_json(total, names, o.seed, seconds, tree_json)))
     std::fprintf(stderr, "celldda-gate: cannot write %s or %s\n", md.c_str(), json.c_str());
   else
     std::printf("\nwrote %s and %s\n", md.c_str(), json.c_str());
@@ -517,6 +547,8 @@ int run(const Options& o) {
                 (unsigned long long)counts.extra);
     status = 1;
   }
+  // A stage built without OpenVDB is skipped (said above), neither passed nor failed.
+  if (tree_ran && tree_result.built && !tree_result.passed()) status = 1;
   return status;
 }
 

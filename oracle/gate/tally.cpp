@@ -172,7 +172,7 @@ std::string format_markdown(const Tally& tally, const std::vector<std::string>& 
 }
 
 std::string format_json(const Tally& tally, const std::vector<std::string>& names, std::uint64_t seed,
-                        double seconds) {
+                        double seconds, const std::string& extra_members) {
   std::string out = "{\n  \"seed\": " + std::to_string(seed) + ",\n  \"seconds\": " +
                     std::to_string(seconds) + ",\n  \"rows\": [\n";
   bool first = true;
@@ -195,7 +195,8 @@ std::string format_json(const Tally& tally, const std::vector<std::string>& name
          ", \"tie_checks\": " + std::to_string(p.tie_checks) +
          ", \"tie_fallbacks\": " + std::to_string(p.tie_fallbacks) +
          ", \"locations\": " + std::to_string(p.locations) +
-         ", \"location_fallbacks\": " + std::to_string(p.location_fallbacks) + "}\n}\n";
+         ", \"location_fallbacks\": " + std::to_string(p.location_fallbacks) + "}" +
+         (extra_members.empty() ? "" : ",\n  " + extra_members) + "\n}\n";
   return out;
 }
 

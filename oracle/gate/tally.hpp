@@ -84,7 +84,8 @@ struct Tally {
 std::string format_text(const Tally& tally, const std::vector<std::string>& names, bool outside);
 std::string format_markdown(const Tally& tally, const std::vector<std::string>& names, bool outside,
                             const std::string& heading);
+/// `extra_members`: more members of the JSON object ("\"name\": value, ..."), or "".
 std::string format_json(const Tally& tally, const std::vector<std::string>& names, std::uint64_t seed,
-                        double seconds);
+                        double seconds, const std::string& extra_members = "");
 
 }  // namespace celldda::gate

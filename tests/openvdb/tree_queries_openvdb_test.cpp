@@ -22,6 +22,7 @@
 
 #include "celldda_openvdb/tree_view.hpp"
 #include "celldda_oracle_trees/tree_reference.hpp"
+#include "support/tree_reference_answers.hpp"
 #include "support/openvdb_tree_from_recipe.hpp"
 #include "support/random_tree.hpp"
 #include "support/threaded_queries.hpp"
@@ -31,12 +32,9 @@
 namespace celldda {
 namespace {
 
-using oracle::trees::rounded;
 using oracle::trees::TreeReference;
-using tree::ActiveEntry;
 using tree::NodeVisit;
 using tree::Span;
-using tree::Tiles;
 
 constexpr std::uint64_t seed = 8202612;
 constexpr std::size_t node_cap = 20000;  // levels with more entries are not compared
@@ -49,122 +47,20 @@ struct Tally {
   int node_levels_too_long = 0;
 };
 
-// Every query of one ray against the reference. t1 = +inf is the largest finite T, as the
-// library takes it (tree_dda.hpp).
+// Every query of one ray against the reference (tree_reference_answers.hpp), compared query by
+// query (tree_answers.hpp).
 template <class TreeT, class T>
 void check_ray(const TreeT& openvdb_tree, const Ray<T>& ray, Convention convention, Tally& tally) {
   const std::string what = testing::ray_label(ray, convention);
   const vdb::TreeView<TreeT> view(openvdb_tree);
-  constexpr T largest = std::numeric_limits<T>::max();
-  const double t0 = std::max<double>(ray.t0, -largest), t1 = std::min<double>(ray.t1, largest);
-  const TreeReference<TreeT> reference(
-      openvdb_tree, {ray.origin[0], ray.origin[1], ray.origin[2], ray.direction[0], ray.direction[1], ray.direction[2]},
-      t0, t1, convention);
   ++tally.rays;
-
-  const auto want = reference.active_voxels();
-  std::vector<ActiveEntry<T>> got;
-  const auto result = tree::for_each_active(view, ray, convention, Tiles::expanded, [&](const ActiveEntry<T>& e) {
-    got.push_back(e);
-    return true;
-  });
-  ASSERT_EQ(result.error, RayError::none) << what;
-  tally.active += got.size();
-  ASSERT_EQ(got.size(), want.size()) << what;
-  for (std::size_t i = 0; i < got.size(); ++i)
-    ASSERT_TRUE(got[i].ijk == want[i].ijk && got[i].t_enter == rounded<T>(want[i].t_enter) &&
-                got[i].t_exit == rounded<T>(want[i].t_exit))
-        << what << " entry " << i << ": got " << got[i].ijk[0] << " " << got[i].ijk[1] << " "
-        << got[i].ijk[2] << " " << got[i].t_enter << " " << got[i].t_exit << ", want "
-        << want[i].ijk[0] << " " << want[i].ijk[1] << " " << want[i].ijk[2] << " "
-        << rounded<T>(want[i].t_enter) << " " << rounded<T>(want[i].t_exit);
-
-  // Tiles whole: the reference's consecutive voxels of one tile (a voxel whose value OpenVDB
-  // holds above the leaves, at depth k, is in a tile of level k) joined into one entry.
-  constexpr int tree_depth = vdb::TreeView<TreeT>::depth;
-  std::vector<ActiveEntry<T>> whole, want_whole;
-  tree::for_each_active(view, ray, convention, Tiles::whole, [&](const ActiveEntry<T>& e) {
-    whole.push_back(e);
-    return true;
-  });
-  bool last_in_tile = false;
-  for (const auto& e : want) {
-    const int value_depth = openvdb_tree.getValueDepth(openvdb::Coord(e.ijk[0], e.ijk[1], e.ijk[2]));
-    if (value_depth >= tree_depth) {
-      want_whole.push_back({e.ijk, rounded<T>(e.t_enter), rounded<T>(e.t_exit), 0});
-      last_in_tile = false;
-      continue;
-    }
-    const unsigned level = TreeReference<TreeT>::block_log2(value_depth);
-    Index3 origin{};
-    for (int a = 0; a < 3; ++a) origin[a] = static_cast<std::int32_t>(block_of(e.ijk[a], level) * (std::int64_t{1} << level));
-    if (last_in_tile && want_whole.back().ijk == origin && want_whole.back().level == level) {
-      want_whole.back().t_exit = rounded<T>(e.t_exit);
-    } else {
-      want_whole.push_back({origin, rounded<T>(e.t_enter), rounded<T>(e.t_exit), level});
-    }
-    last_in_tile = true;
-  }
-  for (const auto& e : whole) tally.tiles_by_level[e.level] += e.level > 0;
-  ASSERT_EQ(whole.size(), want_whole.size()) << what << " whole";
-  for (std::size_t i = 0; i < whole.size(); ++i)
-    ASSERT_TRUE(whole[i].ijk == want_whole[i].ijk && whole[i].level == want_whole[i].level &&
-                whole[i].t_enter == want_whole[i].t_enter && whole[i].t_exit == want_whole[i].t_exit)
-        << what << " whole entry " << i;
-
-  // An early stop after the first entry reports it and nothing more.
-  int calls = 0;
-  const auto stopped = tree::for_each_active(view, ray, convention, Tiles::expanded, [&](const ActiveEntry<T>&) {
-    ++calls;
-    return false;
-  });
-  EXPECT_EQ(calls, want.empty() ? 0 : 1) << what;
-  EXPECT_EQ(stopped.stopped, !want.empty()) << what;
-
-  const auto first = tree::first_active(view, ray, convention);
-  ASSERT_EQ(first.has_value(), !want.empty()) << what;
-  if (first) {
-    EXPECT_EQ(first->ijk, want.front().ijk) << what;
-    EXPECT_EQ(first->t_enter, rounded<T>(want.front().t_enter)) << what;
-  }
-
-  std::vector<Span<T>> spans;
-  tree::for_each_span(view, ray, convention, [&](const Span<T>& s) {
-    spans.push_back(s);
-    return true;
-  });
-  const auto want_spans = reference.spans(want);
-  ASSERT_EQ(spans.size(), want_spans.size()) << what;
-  for (std::size_t i = 0; i < spans.size(); ++i)
-    ASSERT_TRUE(spans[i].t_enter == rounded<T>(want_spans[i].t_enter) &&
-                spans[i].t_exit == rounded<T>(want_spans[i].t_exit))
-        << what << " span " << i;
-
-  constexpr int depth = vdb::TreeView<TreeT>::depth;
-  std::array<std::vector<oracle::trees::ExactNode>, depth> want_nodes;
-  const bool nodes_whole = reference.nodes(want_nodes, node_cap);
-  std::array<std::vector<NodeVisit<T>>, depth> visits;
-  tree::for_each_node(view, ray, convention, [&](const NodeVisit<T>& v) {
-    for (int k = 0; k < depth; ++k)
-      if (view.block_log2(k) == v.level) visits[k].push_back(v);
-    return true;
-  });
-  if (!nodes_whole) {
-    ++tally.node_levels_too_long;
-    return;
-  }
-  for (int k = 0; k < depth; ++k) {
-    ++tally.node_levels_compared;
-    ASSERT_EQ(visits[k].size(), want_nodes[k].size()) << what << " level " << k;
-    for (std::size_t i = 0; i < visits[k].size(); ++i) {
-      const auto& w = want_nodes[k][i];
-      ASSERT_TRUE(visits[k][i].origin == w.entry.ijk && visits[k][i].level == w.level &&
-                  static_cast<int>(visits[k][i].state) == w.state &&
-                  visits[k][i].t_enter == rounded<T>(w.entry.t_enter) &&
-                  visits[k][i].t_exit == rounded<T>(w.entry.t_exit))
-          << what << " level " << k << " node " << i;
-    }
-  }
+  const auto want = testing::reference_answers(openvdb_tree, ray, convention, node_cap);
+  const auto got = testing::library_answers(view, ray, convention);
+  ASSERT_EQ(testing::first_difference(got, want), "") << what;
+  tally.active += got.active.size();
+  for (const auto& e : got.whole) tally.tiles_by_level[e.level] += e.level > 0;
+  if (want.nodes_known) tally.node_levels_compared += vdb::TreeView<TreeT>::depth;
+  else ++tally.node_levels_too_long;
 }
 
 struct Layout {

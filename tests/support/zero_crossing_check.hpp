@@ -1,7 +1,7 @@
 // Test support: one ray's zero crossing through any tree view with values, checked against the
-// oracle's tree reference (its own exact voxel list, values read through OpenVDB), and its
-// refined hit against the level-set sphere's exact distance within the bound refine_crossing
-// states. Include only from tests that use OpenVDB and the oracle.
+// oracle's tree reference (its own exact voxel list, values read through OpenVDB; compared by
+// crossing_difference.hpp), and its refined hit against the level-set sphere's exact distance
+// within the bound refine_crossing states. Include only from tests that use OpenVDB and the oracle.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -9,13 +9,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 #include <string>
 
 #include "celldda/tree/zero_crossing.hpp"
 #include "celldda_oracle_trees/tree_reference.hpp"
+#include "support/crossing_difference.hpp"
 #include "support/level_set_spheres.hpp"
 #include "support/trace_list.hpp"
+#include "support/tree_reference_answers.hpp"
 
 namespace celldda::testing {
 
@@ -35,12 +36,6 @@ std::string crossing_label(const Ray<T>& ray, Convention convention) {
          ray_text(ray);
 }
 
-template <class T>
-bool same_entry(const tree::ActiveEntry<T>& got, const oracle::ExactEntry& want) {
-  return got.ijk == want.ijk && got.t_enter == oracle::trees::rounded<T>(want.t_enter) &&
-         got.t_exit == oracle::trees::rounded<T>(want.t_exit);
-}
-
 /// The crossing through `view` against the reference over `tree` (the tree the view shows, or
 /// its source), and, with a sphere, the refined hit against its distance. Returns the crossing.
 template <class T, class View, class TreeT>
@@ -51,35 +46,17 @@ tree::ZeroCrossing<T, typename View::Value> check_crossing(const View& view, con
   const std::string what = crossing_label(ray, convention);
   const auto got = tree::first_zero_crossing(view, ray, convention);
   ++tally.rays;
-  constexpr T largest = std::numeric_limits<T>::max();
-  const double t0 = std::max<double>(ray.t0, -largest), t1 = std::min<double>(ray.t1, largest);
-  const oracle::trees::TreeReference<TreeT> reference(
-      tree, {ray.origin[0], ray.origin[1], ray.origin[2], ray.direction[0], ray.direction[1], ray.direction[2]}, t0,
-      t1, convention);
+  const auto reference = tree_reference(tree, ray, convention);
   const auto want = reference.zero_crossing(reference.active_voxels());
-  EXPECT_EQ(got.error, RayError::none) << what;
-  EXPECT_EQ(got.outcome != CrossingOutcome::missed, want.started) << what;
-  if (!want.started || got.outcome == CrossingOutcome::missed) return got;
-  EXPECT_EQ(got.start_ijk, want.start.ijk) << what;
-  EXPECT_EQ(got.t_start, oracle::trees::rounded<T>(want.start.t_enter)) << what;
-  EXPECT_EQ(got.start_value, want.start_value) << what;
-  EXPECT_EQ(got.outcome == CrossingOutcome::found, want.found) << what;
-  if (got.outcome != CrossingOutcome::found || !want.found) {
-    tally.none += got.outcome == CrossingOutcome::none;
+  const std::string difference = crossing_difference(got, want);
+  EXPECT_EQ(difference, "") << what;
+  if (!difference.empty() || got.outcome == CrossingOutcome::missed) return got;
+  if (got.outcome != CrossingOutcome::found) {
+    ++tally.none;
     return got;
   }
   ++tally.found;
-  EXPECT_TRUE(same_entry(got.crossing.entry, want.crossing))
-      << what << ": crossing " << got.crossing.entry.ijk[0] << " " << got.crossing.entry.ijk[1] << " "
-      << got.crossing.entry.ijk[2] << ", want " << want.crossing.ijk[0] << " " << want.crossing.ijk[1] << " "
-      << want.crossing.ijk[2];
-  EXPECT_EQ(got.crossing.value, want.value) << what;
-  EXPECT_EQ(got.has_before, want.has_before) << what;
-  if (got.has_before && want.has_before) {
-    ++tally.with_before;
-    EXPECT_TRUE(same_entry(got.before.entry, want.before)) << what << ": before";
-    EXPECT_EQ(got.before.value, want.before_value) << what;
-  }
+  tally.with_before += got.has_before;
   const tree::RefinedHit hit = tree::refine_crossing(got, ray, convention);
   const double s_b = std::clamp(0.5 * got.crossing.entry.t_enter + 0.5 * got.crossing.entry.t_exit,
                                 static_cast<double>(got.crossing.entry.t_enter),
