@@ -66,7 +66,7 @@ struct TreeStageResult {
   std::string setup_error;  ///< a scene or map that could not be made: the stage fails
   std::vector<std::string> scenes;  ///< one line per grid checked: kind, type, transform, targets
   std::map<TreeRowKey, TreeRowCounts> rows;
-  std::vector<TreeFailure> failures;  ///< the first `printed` differences, by grid and ray
+  std::vector<TreeFailure> failures;  ///< up to `printed` differences, in ray order per grid
   double seconds = 0;
 
   std::uint64_t rays() const;         ///< over all rows

@@ -1,6 +1,6 @@
 // The tree stage's check of one grid, for any grid type (tree_stage_grids.hpp's overloads):
 // seeded rays aimed at the grid's active voxels and tiles, in index space and in world space
-// through the scene's transform, each in both conventions and both precisions; every query
+// through the map the grid holds, each in both conventions and both precisions; every query
 // through the OpenVDB view and through the NanoVDB grid openToNanoVDB makes, compared query by
 // query with the oracle's brute force (tests/support/tree_reference_answers.hpp,
 // crossing_difference.hpp: the comparisons the OpenVDB tests use).
