@@ -1,6 +1,9 @@
 # Benchmarks (issue 5): celldda's modes beside OpenVDB's math::DDA and NanoVDB's DDA and HDDA
 # (celldda-bench), their errors against the exact oracle (celldda-bench-errors), and the
-# allocation check (a ctest test). scripts/bench builds and runs them and writes the report.
+# allocation check (a ctest test). Issue 8: the tree queries on the generated scenes beside
+# OpenVDB's and NanoVDB's (celldda-bench too), their answers against the brute force
+# (celldda-bench-tree-errors), and their allocation check. scripts/bench builds and runs them
+# and writes the report.
 find_package(benchmark REQUIRED)
 # OpenVDB and NanoVDB come through the peers' drivers (peers/CMakeLists.txt).
 if(NOT TARGET celldda_peer_drivers)
@@ -22,8 +25,28 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(baselines_nanovdb.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 endif()
 
+# The tree benchmarks (issue 8): the generated scenes (tools/scenes' celldda_scenes, built
+# with the tools) and every tree traversal, one translation unit per library as above.
+if(NOT TARGET celldda_scenes)
+  message(FATAL_ERROR "the tree benchmarks need the scenes: CELLDDA_BUILD_TOOLS=ON, with OpenVDB and NanoVDB")
+endif()
+add_library(celldda_bench_trees STATIC
+  tree_scenes.cpp
+  tree_celldda_openvdb.cpp
+  tree_celldda_nanovdb.cpp
+  tree_baselines_openvdb.cpp
+  tree_baselines_nanovdb.cpp
+  tree_benchmarks.cpp)
+target_include_directories(celldda_bench_trees PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(celldda_bench_trees
+  PUBLIC celldda::openvdb celldda::nanovdb benchmark::benchmark
+  PRIVATE celldda_scenes celldda_project_options)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(tree_baselines_nanovdb.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()
+
 add_executable(celldda-bench benchmarks.cpp)
-target_link_libraries(celldda-bench PRIVATE celldda_bench_implementations celldda_project_options)
+target_link_libraries(celldda-bench PRIVATE celldda_bench_implementations celldda_bench_trees celldda_project_options)
 
 if(NOT TARGET celldda_oracle)
   message(FATAL_ERROR "the benchmarks' error report needs the oracle: CELLDDA_BUILD_ORACLE=ON")
@@ -31,8 +54,19 @@ endif()
 add_executable(celldda-bench-errors error_report.cpp)
 target_link_libraries(celldda-bench-errors
   PRIVATE celldda_bench_implementations celldda_oracle celldda_project_options)
+if(NOT TARGET celldda_oracle_trees)
+  message(FATAL_ERROR "the tree benchmarks' error report needs the oracle's tree reference (OpenVDB)")
+endif()
+add_executable(celldda-bench-tree-errors tree_error_report.cpp)
+target_link_libraries(celldda-bench-tree-errors
+  PRIVATE celldda_bench_trees celldda_oracle_trees celldda_project_options)
 
 # ctest looks for tests from the build folder's root, which only enable_testing() at the top
 # level provides; with tests off, run `ctest --test-dir <build>/bench`.
 enable_testing()
 include(allocation_test.cmake)
+
+# Zero heap allocations per ray in the tree benchmarks' celldda queries (tree_allocation_test.cpp).
+add_executable(celldda_tree_benchmarks_allocation_test tree_allocation_test.cpp)
+target_link_libraries(celldda_tree_benchmarks_allocation_test PRIVATE celldda_bench_trees celldda_project_options)
+add_test(NAME allocation.tree_benchmarks_zero_per_ray COMMAND celldda_tree_benchmarks_allocation_test)

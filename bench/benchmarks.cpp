@@ -4,6 +4,8 @@
 //                                                             items processed = entries (steps)
 //   setup/<implementation>/<convention>/<precision>/short     counter ns_per_ray: the set-up
 //                                                             alone, before the first step
+//   first|spans/<implementation>/node/float/<scene>           the tree queries on the generated
+//                                                             scenes (tree_benchmarks.hpp)
 // Every pass traverses the whole ray set; rates use CPU time. Flags besides Google Benchmark's:
 //   --seed=N   the ray sets' seed (printed in the context as celldda_seed)
 //   --quick    the smaller ray sets
@@ -19,6 +21,7 @@
 
 #include "implementations.hpp"
 #include "ray_sets.hpp"
+#include "tree_benchmarks.hpp"
 
 namespace celldda::bench {
 namespace {
@@ -102,6 +105,7 @@ int main(int argc, char** argv) {
   benchmark::AddCustomContext("celldda_ray_counts", counts);
   register_precision<double>(seed, quick);
   register_precision<float>(seed, quick);
+  register_tree_benchmarks(seed, quick);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

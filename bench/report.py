@@ -1,13 +1,15 @@
 #!/usr/bin/env python3
-"""Writes the benchmark report from celldda-bench's JSON (with repetitions) and
-celldda-bench-errors' JSON: report.md, figures.json (every raw figure) and
-time-vs-error.png (gnuplot).
+"""Writes the benchmark report from celldda-bench's JSON (with repetitions),
+celldda-bench-errors' JSON and celldda-bench-tree-errors' JSON: report.md, figures.json (every
+raw figure), time-vs-error.png and time-vs-error-trees-first|spans.png (gnuplot).
 
-  report.py --benchmarks B.json --errors E.json --out DIR --compiler "g++ 12.2"
-            [--compare LABEL=OTHER_BENCHMARKS.json]
+  report.py --benchmarks B.json [--errors E.json] [--tree-errors T.json] --out DIR
+            --compiler "g++ 12.2" [--compare LABEL=OTHER_BENCHMARKS.json]
 
 Times are medians over the repetitions of the per-repetition figure; ratios are against
-OpenVDB's math::DDA<double> in node convention on the same ray set, from the same run.
+OpenVDB's math::DDA<double> in node convention on the same ray set, from the same run, and
+for the trees against NanoVDB's firstActive (first) and OpenVDB's VolumeRayIntersector (spans)
+on the same scene and rays. Either part may be left out (scripts/bench --trees-only).
 """
 
 import argparse
@@ -24,6 +26,14 @@ CONVENTIONS = ["cell", "node"]
 PRECISIONS = ["double", "float"]
 RAY_SETS = ["long", "short", "hard"]
 BASELINE = ("openvdb-dda", "node", "double")
+TREE_QUERIES = ["first", "spans"]
+TREE_IMPLEMENTATIONS = {
+    "first": ["celldda-tree-nanovdb", "celldda-tree-openvdb", "celldda-flat", "nanovdb-first-active",
+              "nanovdb-hdda"],
+    "spans": ["celldda-tree-openvdb", "celldda-tree-nanovdb", "celldda-flat", "openvdb-volume-ray-intersector",
+              "openvdb-volume-hdda"],
+}
+TREE_BASELINES = {"first": "nanovdb-first-active", "spans": "openvdb-volume-ray-intersector"}
 
 
 def quantile(sorted_values, q):
@@ -109,7 +119,7 @@ class Report:
         return figures["ns_per_ray"]["median"] if figures else float("nan")
 
     def target(self, text, measured, met):
-        self.targets.append({"target": text, "measured": measured, "met": bool(met)})
+        add_target(self.targets, text, measured, met)
 
     def evaluate_targets(self):
         vdb = self.step(*BASELINE, "long")
@@ -154,12 +164,6 @@ class Report:
                     "(math::Ray + DDA::init, node, double)",
                     f"{ratio:.2f}x ({format_ns(exact_setup)} ns vs {format_ns(vdb_setup)} ns a ray)",
                     ratio <= 1.5)
-
-    def targets_table(self):
-        lines = ["| target | measured | |", "| --- | --- | --- |"]
-        for t in self.targets:
-            lines.append(f"| {t['target']} | {t['measured']} | {'met' if t['met'] else '**missed**'} |")
-        return lines
 
     def main_table(self):
         lines = ["| benchmark | ns/step median | spread min–max (IQR) | vs OpenVDB | ns/ray | entries/ray "
@@ -268,6 +272,204 @@ plot "{data_path}" index 0 using 1:2 with points pt 7 ps 1.5 title "double", \\
     subprocess.run(["gnuplot"], input=script, text=True, check=True)
 
 
+def add_target(targets, text, measured, met):
+    targets.append({"target": text, "measured": measured, "met": bool(met)})
+
+
+def targets_table(targets):
+    lines = ["| target | measured | |", "| --- | --- | --- |"]
+    for t in targets:
+        lines.append(f"| {t['target']} | {t['measured']} | {'met' if t['met'] else '**missed**'} |")
+    return lines
+
+
+def tree_name(query, implementation, scene):
+    return f"{query}/{implementation}/node/float/{scene}"
+
+
+def format_count(value):
+    return "—" if value is None else (f"{value:.3g}" if value < 1000 else f"{value:.0f}")
+
+
+class TreeReport:
+    """The tree benchmarks: times from celldda-bench, answers and steps from
+    celldda-bench-tree-errors, joined by query, implementation and scene."""
+
+    def __init__(self, times, data):
+        self.times = times
+        self.data = data
+        self.results = {(r["query"], r["implementation"], r["scene"]): r for r in data["results"]}
+        self.scenes = [scene["scene"] for scene in data["scenes"]]
+
+    def ns(self, query, implementation, scene):
+        figures = self.times.get(tree_name(query, implementation, scene))
+        return figures["ns_per_ray"]["median"] if figures else float("nan")
+
+    @staticmethod
+    def steps(result):
+        if result is None or result["nodes_per_ray"] is None:
+            return None
+        return result["nodes_per_ray"] + result["voxels_per_ray"]
+
+    def ratios(self, query, implementation):
+        baseline = TREE_BASELINES[query]
+        return [(self.ns(query, implementation, scene) / self.ns(query, baseline, scene), scene)
+                for scene in self.scenes]
+
+    def evaluate_targets(self, targets):
+        celldda = [(k, r) for k, r in self.results.items() if k[1].startswith("celldda-")]
+        differing = [(k, r["differs"]) for k, r in celldda if r["differs"] > 0]
+        total = sum(r["rays"] for _, r in celldda)
+        add_target(targets, "trees: celldda's answers (hierarchical through both adapters, and flat) equal the "
+                   "brute force on every scene and query (index space, node convention, float)",
+                   f"{sum(d for _, d in differing)} differing answers of {total}"
+                   + ("" if not differing else " in " + ", ".join("/".join(k) for k, _ in differing)),
+                   not differing)
+        for query, implementation, bound, what in (
+                ("first", "celldda-tree-nanovdb", 1.0, "first active voxel: celldda on the NanoVDB grid <= 1.0x "
+                 "NanoVDB firstActive per ray, same grid and rays, every scene"),
+                ("spans", "celldda-tree-openvdb", 0.5, "spans: celldda on the OpenVDB grid <= 0.5x OpenVDB "
+                 "VolumeRayIntersector per ray, same grid and rays, every scene")):
+            ratios = self.ratios(query, implementation)
+            worst = max(ratios, key=lambda r: r[0] if not math.isnan(r[0]) else math.inf)
+            add_target(targets, what, f"worst {worst[1]}: {worst[0]:.2f}x ("
+                       + ", ".join(f"{scene} {ratio:.2f}" for ratio, scene in ratios) + ")",
+                       all(ratio <= bound for ratio, _ in ratios))
+        tree = self.steps(self.results.get(("spans", "celldda-tree-nanovdb", "near-empty")))
+        flat = self.steps(self.results.get(("spans", "celldda-flat", "near-empty")))
+        if tree is None or flat is None:
+            add_target(targets, "near-empty: >= 100x fewer steps per ray than the flat voxel traversal",
+                       "not measured", False)
+        else:
+            ratio = flat / tree if tree > 0 else math.inf
+            add_target(targets, "near-empty: celldda's hierarchical traversal >= 100x fewer steps (nodes + voxels) "
+                       "per ray than the flat voxel traversal (spans: the whole ray)",
+                       f"{ratio:.0f}x fewer ({tree:.3g} vs {flat:.3g} a ray)", ratio >= 100)
+
+    def scenes_table(self):
+        lines = ["| scene | float grid traced | rays | leaves | active voxels | active tiles |",
+                 "| --- | --- | ---: | ---: | ---: | ---: |"]
+        for scene in self.data["scenes"]:
+            lines.append(f"| {scene['scene']} | {scene['grid']} | {scene['rays']} | {scene['leaves']} "
+                         f"| {scene['active_voxels']} | {scene['active_tiles']} |")
+        return lines
+
+    def table(self):
+        lines = ["| benchmark | ns/ray median | spread min–max | vs baseline | nodes/ray | voxels/ray "
+                 "| answered % | differs % | wrong % | time only % |",
+                 "| --- | ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
+        for scene in self.scenes:
+            for query in TREE_QUERIES:
+                baseline = self.ns(query, TREE_BASELINES[query], scene)
+                for implementation in TREE_IMPLEMENTATIONS[query]:
+                    name = tree_name(query, implementation, scene)
+                    t = self.times.get(name)
+                    r = self.results.get((query, implementation, scene))
+                    if t is None or r is None:
+                        continue
+                    f = t["ns_per_ray"]
+                    n = r["rays"]
+                    lines.append(
+                        f"| `{name}` | {format_ns(f['median'])} | {format_ns(f['min'])}–{format_ns(f['max'])} "
+                        f"| {f['median'] / baseline:.2f} | {format_count(r['nodes_per_ray'])} "
+                        f"| {format_count(r['voxels_per_ray'])} | {format_percent(r['answered'], n)} "
+                        f"| {format_percent(r['differs'], n)} | {format_percent(r['wrong'], n)} "
+                        f"| {format_percent(r['time_only'], n)} |")
+        return lines
+
+    def plot_points(self):
+        points = []
+        for (query, implementation, scene), r in self.results.items():
+            x = self.ns(query, implementation, scene)
+            if not math.isnan(x):
+                points.append({"query": query, "implementation": implementation, "scene": scene,
+                               "ns_per_ray": x, "differs": r["differs"], "rays": r["rays"]})
+        return points
+
+
+def write_tree_plots(points, out_dir):
+    """One plot per query: x = ns per ray (log), y = share of rays whose answer differs (log, a
+    zero drawn at the bottom edge), one series per implementation, a point per scene."""
+    files = []
+    for query in TREE_QUERIES:
+        mine = [p for p in points if p["query"] == query]
+        if not mine:
+            continue
+        data_path = os.path.join(out_dir, f"time-vs-error-trees-{query}.dat")
+        png = os.path.join(out_dir, f"time-vs-error-trees-{query}.png")
+        floor = min(50.0 / p["rays"] for p in mine)
+        implementations = [i for i in TREE_IMPLEMENTATIONS[query] if any(p["implementation"] == i for p in mine)]
+        with open(data_path, "w") as f:
+            for implementation in implementations:
+                f.write(f"# {implementation}\n")
+                for p in mine:
+                    if p["implementation"] != implementation:
+                        continue
+                    share = percent(p["differs"], p["rays"])
+                    label = p["scene"] + (" (0)" if share == 0 else "")
+                    f.write(f"{p['ns_per_ray']:.6g} {max(share, floor):.6g} \"{label}\"\n")
+                f.write("\n\n")
+        plots = []
+        for index, implementation in enumerate(implementations):
+            source = f'"{data_path}"' if index == 0 else '""'
+            plots.append(f'{source} index {index} using 1:2 with points pt {5 + 2 * index} ps 1.5 title "{implementation}"')
+            plots.append(f'"" index {index} using 1:2:3 with labels left offset 0.8,0.5 font ",8" notitle')
+        min_x = min(p["ns_per_ray"] for p in mine)
+        max_x = max(p["ns_per_ray"] for p in mine)
+        script = f"""
+set terminal pngcairo size 1100,700 noenhanced font ",10"
+set output "{png}"
+set title "Trees, {query}: time per ray against error (node convention, float rays, every scene)"
+set xlabel "time per ray, ns (median of repetitions, log)"
+set ylabel "rays whose answer differs from the brute force, % (log)"
+set logscale xy
+set yrange [{floor / 2:.6g}:400]
+set xrange [{min_x / 2:.6g}:{max_x * 4:.6g}]
+set grid
+set key top left
+plot {", ".join(plots)}
+"""
+        subprocess.run(["gnuplot"], input=script, text=True, check=True)
+        files.append(os.path.basename(png))
+    return files
+
+
+def tree_sections(tree_report, plots):
+    return [
+        "## Trees: first active voxel and spans on the generated scenes", "",
+        "Scenes from celldda_scenes (tools/scenes) at their default sizes, built from the seed; rays in index "
+        "space, float, node convention (voxel i is [i, i + 1), as OpenVDB and NanoVDB have it), three in four "
+        "aimed at an active voxel or tile, the rest at the grown active box; each starts outside the tree and "
+        "crosses it (bench/tree_scenes.cpp). Seed " + str(tree_report.data["seed"])
+        + (" (quick run)" if tree_report.data["quick"] else "") + ".", "",
+        *tree_report.scenes_table(), "",
+        "Implementations: `celldda-tree-nanovdb|openvdb` are celldda's `tree::first_active` and "
+        "`tree::for_each_span` through each adapter; `celldda-flat` is the core's exact voxel iterator over the "
+        "ray clipped to the active bounding box, each voxel looked up with a NanoVDB ReadAccessor; "
+        "`nanovdb-first-active` is `nanovdb::firstActive`; `nanovdb-hdda` is `nanovdb::HDDA` driven by hand as "
+        "firstActive drives it, probing the HDDA's own voxel instead of a nudged point; "
+        "`openvdb-volume-ray-intersector` is `tools::VolumeRayIntersector::march`; `openvdb-volume-hdda` is "
+        "`math::VolumeHDDA<FloatTree, Ray<double>, 2>::hits` with a ValueAccessor (both OpenVDB ones on "
+        "`math::Ray<double>`, march runs of leaves and active tiles, not voxels). Baselines: the first active "
+        "voxel against `nanovdb-first-active`, spans against `openvdb-volume-ray-intersector`, same scene and "
+        "rays, same run.", "",
+        "Steps (untimed, averaged over the rays): celldda: *nodes* the blocks visited above the voxels (children "
+        "descended into, active tiles, inactive or absent blocks passed over whole), *voxels* the voxel entries "
+        "stepped in leaves and expanded tiles; flat: the voxel entries stepped; NanoVDB: every isActive() its "
+        "loop asks (a node above dim 1, else a voxel); VolumeHDDA: its DDA steps at every node level (it never "
+        "looks at voxels); VolumeRayIntersector: not countable (its accessor is its own), —. Errors (untimed) "
+        "against the oracle's brute force (oracle/trees TreeReference): *differs*: the answer is not the exact "
+        "one (first: another voxel or none, or not the exact entry time correctly rounded; spans: another "
+        "number of spans or an end not the exact time correctly rounded), in the precision the implementation "
+        "computes in (double for OpenVDB's, float otherwise); *wrong*: the voxel or the number of spans; *time "
+        "only*: the rest.", "",
+        *tree_report.table(), "",
+        *[f"![{p}]({p})" for p in plots], "",
+        "x: ns per ray (log); y: share of rays whose answer differs from the brute force (log; a share of zero "
+        "is drawn at the bottom edge and labelled (0)); one point per scene.", "",
+    ]
+
+
 def compare_table(report, label, other_times):
     """Per-step medians on the long rays beside another build's; each build's ratio to OpenVDB
     comes from its own run, the only figures of the two that are safely comparable."""
@@ -297,73 +499,97 @@ def compare_table(report, label, other_times):
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--benchmarks", required=True)
-    parser.add_argument("--errors", required=True)
+    parser.add_argument("--errors", help="celldda-bench-errors' JSON: the traversal report")
+    parser.add_argument("--tree-errors", help="celldda-bench-tree-errors' JSON: the tree report")
     parser.add_argument("--out", required=True)
     parser.add_argument("--compiler", required=True)
     parser.add_argument("--compare", action="append", default=[], metavar="LABEL=BENCHMARKS.json")
     args = parser.parse_args()
+    if not args.errors and not args.tree_errors:
+        parser.error("give --errors, --tree-errors or both")
 
     context, times = read_benchmarks(args.benchmarks)
-    errors_data, errors = read_errors(args.errors)
-    report = Report(context, times, errors_data, errors, args.compiler)
-    report.evaluate_targets()
+    os.makedirs(args.out, exist_ok=True)
+    targets = []
+    report = None
+    points = []
+    errors_data = None
+    if args.errors:
+        errors_data, errors = read_errors(args.errors)
+        report = Report(context, times, errors_data, errors, args.compiler)
+        report.evaluate_targets()
+        targets += report.targets
+        points = report.plot_points()
+        write_plot(points, args.out)
+    tree_report = None
+    tree_points = []
+    tree_plots = []
+    if args.tree_errors:
+        with open(args.tree_errors) as f:
+            tree_report = TreeReport(times, json.load(f))
+        tree_report.evaluate_targets(targets)
+        tree_points = tree_report.plot_points()
+        tree_plots = write_tree_plots(tree_points, args.out)
     comparisons = []
     for item in args.compare:
         label, path = item.split("=", 1)
         comparisons.append((label, read_benchmarks(path)[1]))
 
-    os.makedirs(args.out, exist_ok=True)
-    points = report.plot_points()
-    write_plot(points, args.out)
-
-    repetitions = max(len(f["ns_per_step"]["repetitions"]) for f in times.values() if "ns_per_step" in f)
+    seed = errors_data["seed"] if errors_data else tree_report.data["seed"]
     md = [
         "# celldda benchmark report", "",
         f"Compiler: {args.compiler}. Host: {context.get('host_name', '?')}, {context.get('num_cpus', '?')} CPUs "
         f"at {context.get('mhz_per_cpu', '?')} MHz, load average {context.get('load_avg', '?')} at the start. "
-        f"Seed {errors_data['seed']} (ray counts {errors_data['ray_counts']}"
-        f"{', quick run' if errors_data['quick'] else ''}), cap {errors_data['max_entries']} entries a ray. "
-        f"Times: CPU time, median of {repetitions} repetitions (spread: min–max and interquartile range); "
-        "ratios against `step/openvdb-dda/node/double/<same ray set>` from the same run. The machine is "
-        "shared: compare ratios, not absolute times.", "",
-        "## Targets", "", *report.targets_table(), "",
-        "## Time and error, every implementation", "",
-        "Implementations: `celldda-exact|fast|seed` are celldda::trace() in each mode; `openvdb-dda` is "
-        "`openvdb::math::DDA<math::Ray<T>, 0>`, `nanovdb-dda` is `nanovdb::DDA<Ray<T>, Coord, 1>`, "
-        "`nanovdb-hdda` is `nanovdb::HDDA<Ray<T>, Coord>` at dim 1; in cell convention the baselines "
-        "trace the origin + 1/2 (added in T) in nodes, as the seed's recipe goes. Their stepping becomes "
-        "entries the way a user writes it: first voxel entered at t0, each step's time() the exit of one "
-        "voxel and the entry of the next, the last voxel left at t1.", "",
-        "Errors (measured once against the exact oracle, untimed; shares of rays): *differs*: the list of "
-        "cells, zero-length entries included, is not the exact one; *ignoring 0-length*: the same without "
-        "the exact list's zero-length entries, the implementation's entries of those cells, and its own "
-        "zero-length entries of cells the exact list lacks; *missing*: a cell the exact traversal holds for "
-        "a positive length is not listed; *spurious*: a listed cell is not in the exact list; *cut*: "
-        "truncated at the cap or rejected; *ulps*: a ray's time error is its worst entry's distance, in ulps "
-        "of the ray's precision, from the correctly rounded exact t_enter and t_exit (entries of cells in "
-        "the exact list); median ray and worst ray.", "",
-        *report.main_table(), "",
-        "## Set-up alone (short rays)", "",
-        "celldda: validation (exact start and end cells) and the iterator's constructor; OpenVDB and "
-        "NanoVDB: the Ray (inverse direction) and the DDA's init.", "",
-        *report.setup_table(), "",
-        "## Exact mode's fallbacks", "",
-        "From `TraceResult::path_counts`: decisions taken, and how many needed the exact accumulator.", "",
-        *report.fallback_table(), "",
-        "## Time against error", "",
-        "![time per step against error](time-vs-error.png)", "",
-        "x: ns per step, cell convention, long rays; y: share of hard rays (cell convention) whose list "
-        "differs, log scale; a share of zero is drawn at the bottom edge and labelled (0).", "",
+        f"Seed {seed}. The machine is shared: compare ratios, not absolute times.", "",
+        "## Targets", "", *targets_table(targets), "",
     ]
-    for label, other in comparisons:
-        md += [f"## {label} beside {args.compiler}", "", *compare_table(report, label, other), ""]
+    if report is not None:
+        repetitions = max(len(f["ns_per_step"]["repetitions"]) for f in times.values() if "ns_per_step" in f)
+        md += [
+            f"Traversal benchmarks: ray counts {errors_data['ray_counts']}"
+            f"{', quick run' if errors_data['quick'] else ''}, cap {errors_data['max_entries']} entries a ray. "
+            f"Times: CPU time, median of {repetitions} repetitions (spread: min–max and interquartile range); "
+            "ratios against `step/openvdb-dda/node/double/<same ray set>` from the same run.", "",
+            "## Time and error, every implementation", "",
+            "Implementations: `celldda-exact|fast|seed` are celldda::trace() in each mode; `openvdb-dda` is "
+            "`openvdb::math::DDA<math::Ray<T>, 0>`, `nanovdb-dda` is `nanovdb::DDA<Ray<T>, Coord, 1>`, "
+            "`nanovdb-hdda` is `nanovdb::HDDA<Ray<T>, Coord>` at dim 1; in cell convention the baselines "
+            "trace the origin + 1/2 (added in T) in nodes, as the seed's recipe goes. Their stepping becomes "
+            "entries the way a user writes it: first voxel entered at t0, each step's time() the exit of one "
+            "voxel and the entry of the next, the last voxel left at t1.", "",
+            "Errors (measured once against the exact oracle, untimed; shares of rays): *differs*: the list of "
+            "cells, zero-length entries included, is not the exact one; *ignoring 0-length*: the same without "
+            "the exact list's zero-length entries, the implementation's entries of those cells, and its own "
+            "zero-length entries of cells the exact list lacks; *missing*: a cell the exact traversal holds for "
+            "a positive length is not listed; *spurious*: a listed cell is not in the exact list; *cut*: "
+            "truncated at the cap or rejected; *ulps*: a ray's time error is its worst entry's distance, in ulps "
+            "of the ray's precision, from the correctly rounded exact t_enter and t_exit (entries of cells in "
+            "the exact list); median ray and worst ray.", "",
+            *report.main_table(), "",
+            "## Set-up alone (short rays)", "",
+            "celldda: validation (exact start and end cells) and the iterator's constructor; OpenVDB and "
+            "NanoVDB: the Ray (inverse direction) and the DDA's init.", "",
+            *report.setup_table(), "",
+            "## Exact mode's fallbacks", "",
+            "From `TraceResult::path_counts`: decisions taken, and how many needed the exact accumulator.", "",
+            *report.fallback_table(), "",
+            "## Time against error", "",
+            "![time per step against error](time-vs-error.png)", "",
+            "x: ns per step, cell convention, long rays; y: share of hard rays (cell convention) whose list "
+            "differs, log scale; a share of zero is drawn at the bottom edge and labelled (0).", "",
+        ]
+        for label, other in comparisons:
+            md += [f"## {label} beside {args.compiler}", "", *compare_table(report, label, other), ""]
+    if tree_report is not None:
+        md += tree_sections(tree_report, tree_plots)
     with open(os.path.join(args.out, "report.md"), "w") as f:
         f.write("\n".join(md))
     with open(os.path.join(args.out, "figures.json"), "w") as f:
         json.dump({"compiler": args.compiler, "context": context, "times": times,
-                   "errors": errors_data, "targets": report.targets, "plot": points,
+                   "errors": errors_data, "tree_errors": tree_report.data if tree_report else None,
+                   "targets": targets, "plot": points, "tree_plot": tree_points,
                    "comparisons": {label: other for label, other in comparisons}}, f, indent=1)
-    for t in report.targets:
+    for t in targets:
         print(f"{'met   ' if t['met'] else 'MISSED'} {t['target']}: {t['measured']}")
 
 
