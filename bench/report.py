@@ -387,9 +387,9 @@ class TreeReport:
         return points
 
 
-def write_tree_plots(points, out_dir):
-    """One plot per query: x = ns per ray (log), y = share of rays whose answer differs (log, a
-    zero drawn at the bottom edge), one series per implementation, a point per scene."""
+def write_tree_plots(points, out_dir, scenes):
+    """One figure per query, a panel per scene: x = ns per ray (log), y = share of rays whose
+    answer differs (log, a zero drawn at the bottom edge), a labelled point per implementation."""
     files = []
     for query in TREE_QUERIES:
         mine = [p for p in points if p["query"] == query]
@@ -398,36 +398,38 @@ def write_tree_plots(points, out_dir):
         data_path = os.path.join(out_dir, f"time-vs-error-trees-{query}.dat")
         png = os.path.join(out_dir, f"time-vs-error-trees-{query}.png")
         floor = min(50.0 / p["rays"] for p in mine)
-        implementations = [i for i in TREE_IMPLEMENTATIONS[query] if any(p["implementation"] == i for p in mine)]
+        shown = [scene for scene in scenes if any(p["scene"] == scene for p in mine)]
         with open(data_path, "w") as f:
-            for implementation in implementations:
-                f.write(f"# {implementation}\n")
+            for scene in shown:
+                f.write(f"# {scene}\n")
                 for p in mine:
-                    if p["implementation"] != implementation:
+                    if p["scene"] != scene:
                         continue
                     share = percent(p["differs"], p["rays"])
-                    label = p["scene"] + (" (0)" if share == 0 else "")
-                    f.write(f"{p['ns_per_ray']:.6g} {max(share, floor):.6g} \"{label}\"\n")
+                    label = p["implementation"] + (" (0)" if share == 0 else "")
+                    colour = TREE_IMPLEMENTATIONS[query].index(p["implementation"]) + 1
+                    f.write(f"{p['ns_per_ray']:.6g} {max(share, floor):.6g} \"{label}\" {colour}\n")
                 f.write("\n\n")
-        plots = []
-        for index, implementation in enumerate(implementations):
-            source = f'"{data_path}"' if index == 0 else '""'
-            plots.append(f'{source} index {index} using 1:2 with points pt {5 + 2 * index} ps 1.5 title "{implementation}"')
-            plots.append(f'"" index {index} using 1:2:3 with labels left offset 0.8,0.5 font ",8" notitle')
-        min_x = min(p["ns_per_ray"] for p in mine)
-        max_x = max(p["ns_per_ray"] for p in mine)
+        panels = []
+        for index, scene in enumerate(shown):
+            xs = [p["ns_per_ray"] for p in mine if p["scene"] == scene]
+            panels.append(f"""
+set title "{scene}"
+set xrange [{min(xs) / 2:.6g}:{max(xs) * 30:.6g}]
+plot "{data_path}" index {index} using 1:2:4 with points pt 7 ps 1.3 lc variable notitle, \\
+     "" index {index} using 1:2:3 with labels left offset 0.7,0.4 rotate by 20 font ",8" notitle""")
+        rows = (len(shown) + 2) // 3
         script = f"""
-set terminal pngcairo size 1100,700 noenhanced font ",10"
+set terminal pngcairo size 1500,{430 * rows + 60} noenhanced font ",10"
 set output "{png}"
-set title "Trees, {query}: time per ray against error (node convention, float rays, every scene)"
-set xlabel "time per ray, ns (median of repetitions, log)"
-set ylabel "rays whose answer differs from the brute force, % (log)"
+set multiplot layout {rows},3 title "Trees, {query}: time per ray (log, median of repetitions) against rays whose answer differs from the brute force (%, log); node convention, float rays"
 set logscale xy
 set yrange [{floor / 2:.6g}:400]
-set xrange [{min_x / 2:.6g}:{max_x * 4:.6g}]
 set grid
-set key top left
-plot {", ".join(plots)}
+set xlabel "ns per ray"
+set ylabel "differs, %"
+{"".join(panels)}
+unset multiplot
 """
         subprocess.run(["gnuplot"], input=script, text=True, check=True)
         files.append(os.path.basename(png))
@@ -465,8 +467,8 @@ def tree_sections(tree_report, plots):
         "only*: the rest.", "",
         *tree_report.table(), "",
         *[f"![{p}]({p})" for p in plots], "",
-        "x: ns per ray (log); y: share of rays whose answer differs from the brute force (log; a share of zero "
-        "is drawn at the bottom edge and labelled (0)); one point per scene.", "",
+        "A panel per scene; x: ns per ray (log); y: share of rays whose answer differs from the brute force "
+        "(log; a share of zero is drawn at the bottom edge and labelled (0)); a point per implementation.", "",
     ]
 
 
@@ -529,7 +531,7 @@ def main():
             tree_report = TreeReport(times, json.load(f))
         tree_report.evaluate_targets(targets)
         tree_points = tree_report.plot_points()
-        tree_plots = write_tree_plots(tree_points, args.out)
+        tree_plots = write_tree_plots(tree_points, args.out, tree_report.scenes)
     comparisons = []
     for item in args.compare:
         label, path = item.split("=", 1)
