@@ -1,6 +1,7 @@
 // celldda on the scenes' NanoVDB grids: the hierarchical queries (celldda::nano's tree view),
 // and the flat traversal they are measured against: the core's exact voxel iterator (ExactDDA,
-// the contract's list) over the ray clipped to the grid's active bounding box, every voxel
+// the contract's list) over the ray clipped to the active voxels' bounding box, tiles included
+// (TreeScene::active_lo, active_hi), every voxel
 // looked up with a NanoVDB ReadAccessor. The flat traversal has no nodes; its voxels are the
 // entries it steps.
 #include <algorithm>
@@ -34,10 +35,9 @@ class CellddaFlat {
   explicit CellddaFlat(const TreeScene& scene)
       : accessor_(scene.nanovdb->grid->getAccessor()) {
     // One voxel more on every side (node convention: voxel i is [i, i + 1)); see clip().
-    const auto& box = scene.nanovdb->grid->indexBBox();
     for (int a = 0; a < 3; ++a) {
-      lower_[a] = box.min()[a] - 1.0;
-      upper_[a] = box.max()[a] + 2.0;
+      lower_[a] = scene.active_lo[a] - 1.0;
+      upper_[a] = scene.active_hi[a] + 2.0;
     }
   }
 

@@ -11,6 +11,7 @@
 // tree, and runs twice that far, through and out of the whole scene.
 #include "tree_scenes.hpp"
 
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -28,7 +29,7 @@ namespace {
 // The float grid every implementation traces (see the top of this file).
 openvdb::FloatGrid::Ptr float_grid_of(const openvdb::GridBase::Ptr& grid, std::string& what) {
   if (auto floats = openvdb::gridPtrCast<openvdb::FloatGrid>(grid)) {
-    what = "its FloatGrid \"" + grid->getName() + "\"";
+    what = "its FloatGrid '" + grid->getName() + "'";
     return floats;
   }
   openvdb::FloatGrid::Ptr topology;
@@ -41,7 +42,7 @@ openvdb::FloatGrid::Ptr float_grid_of(const openvdb::GridBase::Ptr& grid, std::s
   } else {
     throw std::logic_error("tree benchmarks: a scene grid of an unexpected type: " + grid->type());
   }
-  what = "the topology of its " + grid->type() + " \"" + grid->getName() + "\" as a FloatGrid";
+  what = "the topology of its " + grid->type() + " '" + grid->getName() + "' as a FloatGrid";
   return topology;
 }
 
@@ -110,6 +111,10 @@ std::vector<TreeScene> make_tree_scenes(std::uint64_t seed, bool quick) {
     // depend on which scenes come before it.
     Random random(seed ^ (0x9e3779b97f4a7c15u * ++stream));
     scene.rays = aimed_rays(openvdb_scene->grid->tree(), tree_ray_count(scene.name, quick), random);
+    openvdb::CoordBBox box;
+    openvdb_scene->grid->tree().evalActiveVoxelBoundingBox(box);
+    scene.active_lo = {box.min()[0], box.min()[1], box.min()[2]};
+    scene.active_hi = {box.max()[0], box.max()[1], box.max()[2]};
     scene.openvdb = std::move(openvdb_scene);
     scene.nanovdb = std::move(nanovdb_scene);
     scenes.push_back(std::move(scene));

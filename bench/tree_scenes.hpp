@@ -22,6 +22,9 @@ struct TreeScene {
   std::string name;           ///< celldda_scenes' kind name: fog, near-empty, ...
   std::string grid;           ///< what the float grid is (the scene's grid, or its topology)
   std::vector<Ray<float>> rays;
+  /// The inclusive box of the active voxels, tiles included (OpenVDB's
+  /// evalActiveVoxelBoundingBox; NanoVDB's bounding box may leave tiles out).
+  Index3 active_lo{}, active_hi{};
   std::shared_ptr<const OpenVdbScene> openvdb;
   std::shared_ptr<const NanoVdbScene> nanovdb;
 };
