@@ -447,7 +447,7 @@ def tree_sections(tree_report, plots):
         *tree_report.scenes_table(), "",
         "Implementations: `celldda-tree-nanovdb|openvdb` are celldda's `tree::first_active` and "
         "`tree::for_each_span` through each adapter; `celldda-flat` is the core's exact voxel iterator over the "
-        "ray clipped to the active bounding box, each voxel looked up with a NanoVDB ReadAccessor; "
+        "ray clipped to the active voxels' bounding box (tiles included), each voxel looked up with an OpenVDB ValueAccessor's isValueOn; "
         "`nanovdb-first-active` is `nanovdb::firstActive`; `nanovdb-hdda` is `nanovdb::HDDA` driven by hand as "
         "firstActive drives it, probing the HDDA's own voxel instead of a nudged point; "
         "`openvdb-volume-ray-intersector` is `tools::VolumeRayIntersector::march`; `openvdb-volume-hdda` is "
