@@ -60,7 +60,9 @@ void expect_same(const tree::ZeroCrossing<T, V>& nano, const tree::ZeroCrossing<
   if (nano.outcome != tree::CrossingOutcome::found) return;
   EXPECT_TRUE(same(nano.crossing, open.crossing)) << what;
   EXPECT_EQ(nano.has_before, open.has_before) << what;
-  if (nano.has_before) EXPECT_TRUE(same(nano.before, open.before)) << what;
+  if (nano.has_before) {
+    EXPECT_TRUE(same(nano.before, open.before)) << what;
+  }
 }
 
 const SphereSpec spheres[] = {
