@@ -25,6 +25,7 @@
 #include "celldda_openvdb/world.hpp"
 #include "grid_file.hpp"
 #include "line_reader.hpp"
+#include "ray_input.hpp"
 
 namespace celldda::tool {
 
@@ -294,30 +295,7 @@ int answer_all(const View& view, const GridTraceOptions& options, const RaySpace
     }
     return answer_ray(view, map, ray, options, n);
   };
-  static char output_buffer[1 << 16];
-  std::setvbuf(stdout, output_buffer, _IOFBF, sizeof output_buffer);
-  bool all_whole = true;
-  std::uint64_t n = 0;
-  std::string line;
-  std::array<double, 8> values{};
-  for (auto& reader : readers) {
-    while (reader->next(line)) {
-      const text::LineKind kind = text::parse_line(line.c_str(), options.precision, values);
-      if (kind == text::LineKind::skip) continue;
-      if (kind == text::LineKind::unreadable) {
-        text::print_error(stdout, n, text::unreadable_reason);
-        all_whole = false;
-      } else {
-        if (options.precision == text::Precision::float32)
-          all_whole = answer(text::to_ray<float>(values), n) && all_whole;
-        else
-          all_whole = answer(text::to_ray<double>(values), n) && all_whole;
-      }
-      ++n;
-    }
-  }
-  std::fflush(stdout);
-  return all_whole ? 0 : 1;
+  return answer_input_rays(readers, options.precision, answer);
 }
 
 // The first grid type of GridTs that `base` is, traced; -1 when it is none of them.

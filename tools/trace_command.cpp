@@ -12,6 +12,7 @@
 #include "celldda/trace.hpp"
 #include "celldda/trace_text.hpp"
 #include "line_reader.hpp"
+#include "ray_input.hpp"
 #ifdef CELLDDA_HAVE_GRIDS
 #include "grid_trace_command.hpp"
 #endif
@@ -203,29 +204,8 @@ int run_trace(int argc, char** argv) {
     readers.push_back(std::make_unique<LineReader>(path));
     if (!readers.back()->ok()) return bad_arguments("cannot open ", path.c_str());
   }
-  static char output_buffer[1 << 16];
-  std::setvbuf(stdout, output_buffer, _IOFBF, sizeof output_buffer);
-  bool all_whole = true;
-  std::uint64_t n = 0;
-  std::string line;
-  std::array<double, 8> values{};
-  for (auto& reader : readers) {
-    while (reader->next(line)) {
-      const text::LineKind kind = text::parse_line(line.c_str(), options.precision, values);
-      if (kind == text::LineKind::skip) continue;
-      if (kind == text::LineKind::unreadable) {
-        text::print_error(stdout, n, text::unreadable_reason);
-        all_whole = false;
-      } else if (options.precision == text::Precision::float32) {
-        all_whole = trace_ray(options, n, text::to_ray<float>(values)) && all_whole;
-      } else {
-        all_whole = trace_ray(options, n, text::to_ray<double>(values)) && all_whole;
-      }
-      ++n;
-    }
-  }
-  std::fflush(stdout);
-  return all_whole ? 0 : 1;
+  return answer_input_rays(readers, options.precision,
+                           [&](const auto& ray, std::uint64_t n) { return trace_ray(options, n, ray); });
 }
 
 }  // namespace celldda::tool
