@@ -35,10 +35,12 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 # to the stage its name matches, else to the last stage whose binaries its command names, else
 # to the final stage, which builds everything and runs the rest: every default test runs in
 # exactly one stage, and only after its binaries were rebuilt for the mutant.
-# Peer tests (seed mode against OpenVDB's own DDA) build in seconds and are what catches a seed
-# mutant, so they run with the unit tests; a target this configuration lacks is left out. The
-# outside-candidate tests run the gate too but take minutes (Python candidates, timeouts):
-# they come after the properties.
+# The unit stage builds only binaries without OpenVDB (seconds to rebuild), and most mutants die
+# there. The tool and the peer tests (seed mode against OpenVDB's own DDA, which is what
+# catches a seed mutant) come next: the tool's grid commands include OpenVDB, so a mutant
+# killed by the unit tests never pays for rebuilding them. The outside-candidate tests run the
+# gate too but take minutes (Python candidates, timeouts): they come after the properties. A
+# target this configuration lacks is left out.
 @dataclass
 class Stage:
     name: str
@@ -48,9 +50,11 @@ class Stage:
 
 
 STAGES = [
-    Stage("unit", ["celldda_tests", "celldda_tool", "celldda_allocation_test", "celldda_peer_tests"],
-          ["tests/celldda_tests", "tools/celldda", "tests/celldda_allocation_test",
-           "tests/peers/celldda_peer_tests"]),
+    Stage("unit", ["celldda_tests", "celldda_world_tests", "celldda_allocation_test"],
+          ["tests/celldda_tests", "tests/world/celldda_world_tests",
+           "tests/celldda_allocation_test"]),
+    Stage("tool", ["celldda_tool", "celldda_peer_tests"],
+          ["tools/celldda", "tests/peers/celldda_peer_tests"]),
     Stage("gate", ["celldda-gate", "celldda-oracle"],
           ["oracle/gate/celldda-gate", "oracle/celldda-oracle"]),
     Stage("props", ["celldda_props", "fuzz_trace_robust", "fuzz_trace_vs_oracle", "fuzz_trace_text"],
