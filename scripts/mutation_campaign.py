@@ -36,9 +36,9 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 # to the final stage, which builds everything and runs the rest: every default test runs in
 # exactly one stage, and only after its binaries were rebuilt for the mutant.
 # The unit stage builds only binaries without OpenVDB (seconds to rebuild), and most mutants die
-# there. The tool and the peer tests (seed mode against OpenVDB's own DDA, which is what
-# catches a seed mutant) come next: the tool's grid commands include OpenVDB, so a mutant
-# killed by the unit tests never pays for rebuilding them. The outside-candidate tests run the
+# there. The peer tests (seed mode against OpenVDB's own DDA, which is what catches a seed
+# mutant; only OpenVDB's math headers) come next, then the tool, whose grid commands include
+# all of OpenVDB: a mutant killed by the unit or peer tests never pays for rebuilding those. The outside-candidate tests run the
 # gate too but take minutes (Python candidates, timeouts): they come after the properties. A
 # target this configuration lacks is left out.
 @dataclass
@@ -53,8 +53,8 @@ STAGES = [
     Stage("unit", ["celldda_tests", "celldda_world_tests", "celldda_allocation_test"],
           ["tests/celldda_tests", "tests/world/celldda_world_tests",
            "tests/celldda_allocation_test"]),
-    Stage("tool", ["celldda_tool", "celldda_peer_tests"],
-          ["tools/celldda", "tests/peers/celldda_peer_tests"]),
+    Stage("peers", ["celldda_peer_tests"], ["tests/peers/celldda_peer_tests"]),
+    Stage("tool", ["celldda_tool"], ["tools/celldda"]),
     Stage("gate", ["celldda-gate", "celldda-oracle"],
           ["oracle/gate/celldda-gate", "oracle/celldda-oracle"]),
     Stage("props", ["celldda_props", "fuzz_trace_robust", "fuzz_trace_vs_oracle", "fuzz_trace_text"],
