@@ -21,8 +21,9 @@ that lists of one shape on one line are the same code; it only ever matches list
 The coverage preset compiles CELLDDA_HOT_INLINE (celldda/exact/ieee.hpp) as plain `inline`,
 so that the per-step fast paths are functions of their own too, not copies inside each caller.
 
-Branches are counted twice: all of them, and without exception edges (those gcov marks
-`throw`, in any instantiation). Branches of a line that ran but whose every branch shows no
+The branch figure leaves out exception edges (those gcov marks `throw`, in any instantiation),
+as gcovr's --exclude-throw-branches does; they are counted in a column of their own, and all
+branches together on a line below the table. Branches of a line that ran but whose every branch shows no
 count are dropped, as artefacts, and listed. Exclusions (scripts/coverage-exclusions.txt): a
 line that matches a "lines" pattern is left out with its branches, a line that matches a
 "branches" pattern keeps its line count but not its branches. Also lists every line and branch
@@ -183,11 +184,21 @@ def main():
     def percent(part, whole):
         return "%5.1f%%" % (100.0 * part / whole) if whole else "    --"
 
-    print("%-48s %15s %15s %21s" % ("file", "lines", "branches", "branches (no throw)"))
+    # The branch figure is the one without exception edges, as gcovr's --exclude-throw-branches
+    # reads them: an exception edge is the unwinding path of a call into a function that is not
+    # noexcept, not a branch of the source, and nothing in lib/ throws. They are counted apart.
+    print("%-48s %15s %15s %21s" % ("file", "lines", "branches", "exception edges taken"))
     for name, f in rows:
         print("%-48s %4d/%4d %s %4d/%4d %s %4d/%4d %s" % (
-            name, f[1], f[0], percent(f[1], f[0]), f[3], f[2], percent(f[3], f[2]),
-            f[5], f[4], percent(f[5], f[4])))
+            name, f[1], f[0], percent(f[1], f[0]), f[5], f[4], percent(f[5], f[4]),
+            f[3] - f[5], f[2] - f[4], percent(f[3] - f[5], f[2] - f[4])))
+    lines_met = totals[1] == totals[0]
+    branches_met = totals[4] == 0 or totals[5] >= 0.95 * totals[4]
+    print("\ntargets: every line of lib/ covered: %s; at least 95%% of its branches "
+          "(exception edges left out) taken: %s" % ("met" if lines_met else "MISSED",
+                                                    "met" if branches_met else "MISSED"))
+    print("all branches with the exception edges: %d of %d (%s)" %
+          (totals[3], totals[2], percent(totals[3], totals[2]).strip()))
     print("\nlines that ran with no branch taken, dropped as artefacts (branch count): %s" %
           (", ".join(artefacts) or "none"))
     print("\nnot covered (lines, and branches other than exception edges): %d" % len(missing))

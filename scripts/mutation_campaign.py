@@ -18,6 +18,7 @@ mutant that is killed, or a baseline that fails without any mutant).
 import argparse
 import fcntl
 import filecmp
+import fnmatch
 import json
 import os
 import re
@@ -31,7 +32,8 @@ from dataclasses import dataclass, field
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 # Stages in order: the targets a stage builds, the binaries (relative to the build folder)
-# whose tests it runs, and a pattern of test names it takes whatever they run. A test belongs
+# whose tests it runs (both may be shell patterns), and a pattern of test names it takes
+# whatever they run. A test belongs
 # to the stage its name matches, else to the last stage whose binaries its command names, else
 # to the final stage, which builds everything and runs the rest: every default test runs in
 # exactly one stage, and only after its binaries were rebuilt for the mutant.
@@ -50,8 +52,8 @@ class Stage:
 
 
 STAGES = [
-    Stage("unit", ["celldda_tests", "celldda_world_tests", "celldda_allocation_test"],
-          ["tests/celldda_tests", "tests/world/celldda_world_tests",
+    Stage("unit", ["celldda_test_*", "celldda_world_tests", "celldda_allocation_test"],
+          ["tests/celldda_test_*", "tests/world/celldda_world_tests",
            "tests/celldda_allocation_test"]),
     Stage("peers", ["celldda_peer_tests"], ["tests/peers/celldda_peer_tests"]),
     Stage("tool", ["celldda_tool"], ["tools/celldda"]),
@@ -77,6 +79,7 @@ class Mutant:
     path: str
     description: str
     equivalent: str = ""
+    killed_by: list = field(default_factory=list)  # tests that killed it before (Killed-by:)
     outcome: str = ""                           # killed, survived, error
     detail: str = ""                            # the stage that killed it, or the error
     killers: list = field(default_factory=list)
@@ -107,7 +110,7 @@ def run(command, cwd, quiet=True, check=True):
 
 def read_mutant(path):
     """Reads the `Mutant:` and `Equivalent:` lines before the diff."""
-    description, equivalent, marked = "", "", False
+    description, equivalent, marked, killed_by = "", "", False, []
     with open(path, encoding="utf-8") as f:
         for line in f:
             if line.startswith("--- ") or line.startswith("diff "):
@@ -116,11 +119,27 @@ def read_mutant(path):
                 description = line[len("Mutant:"):].strip()
             elif line.startswith("Equivalent:"):
                 marked, equivalent = True, line[len("Equivalent:"):].strip()
+            elif line.startswith("Killed-by:"):
+                killed_by += line[len("Killed-by:"):].split()
     if not description:
         raise CampaignError("%s has no `Mutant: <the rule it breaks>` line" % path)
     if marked and not equivalent:
         raise CampaignError("%s is marked Equivalent without a reason" % path)
-    return Mutant(path, description, equivalent)
+    return Mutant(path, description, equivalent, killed_by)
+
+
+def record_killers(mutant):
+    """Writes the tests that killed the mutant into its patch's Killed-by: line (before the
+    diff), so that the next campaign builds and runs them first."""
+    with open(mutant.path, encoding="utf-8") as f:
+        lines = f.readlines()
+    diff = next(i for i, line in enumerate(lines) if line.startswith(("--- ", "diff ")))
+    header = [line for line in lines[:diff] if not line.startswith("Killed-by:")]
+    while header and not header[-1].strip():
+        header.pop()
+    header.append("Killed-by: %s\n" % " ".join(mutant.killers))
+    with open(mutant.path, "w", encoding="utf-8") as f:
+        f.writelines(header + ["\n"] + lines[diff:])
 
 
 def patched_files(patch):
@@ -141,6 +160,7 @@ class Campaign:
         self.git_apply = ["git", "apply"]
         os.environ["GIT_CEILING_DIRECTORIES"] = self.work
         self.stage_tests = {}                                 # stage name -> [(number, name)]
+        self.test_binaries = {}                               # test name -> (number, [binary])
         self.timeout = 0
         self.durations = {}                                   # test name -> unmutated seconds
         self.lock_wait = 0.0                                  # seconds spent waiting to build
@@ -182,10 +202,14 @@ class Campaign:
         listing = run(["ninja", "-C", self.build, "-t", "targets", "all"], self.source).stdout
         self.targets = {line.split(":")[0] for line in listing.splitlines()}
 
-    def compile(self, targets):
+    def compile(self, targets, outputs=()):
+        """Builds the targets (shell patterns; none: everything), or only these files."""
         command = ["cmake", "--build", self.build, "-j", str(self.args.jobs)]
-        if targets:
-            command += ["--target"] + [t for t in targets if t in self.targets]
+        if outputs:
+            command += ["--target"] + sorted(os.path.relpath(o, self.build) for o in outputs)
+        elif targets:
+            command += ["--target"] + sorted({t for pattern in targets
+                                              for t in fnmatch.filter(self.targets, pattern)})
         if not self.lock:
             return run(command, self.source, check=False)
         # Builds shared with other jobs wait for the lock; the wait is reported apart, since it
@@ -199,6 +223,12 @@ class Campaign:
             finally:
                 fcntl.flock(lock, fcntl.LOCK_UN)
 
+    def binaries_of(self, tokens):
+        """The files of this build folder a test's command runs: the command itself, or a
+        -DTOOL=<path> of a cmake -P check."""
+        paths = [t.split("=", 1)[1] if t.startswith("-D") and "=" in t else t for t in tokens]
+        return [p for p in paths if p.startswith(self.build + os.sep)]
+
     def list_tests(self):
         """Assigns every selected default test to its stage, by the binaries its command runs."""
         listing = json.loads(run(["ctest", "--test-dir", self.build, "--show-only=json-v1"],
@@ -210,11 +240,11 @@ class Campaign:
             if selected and not selected.search(test["name"]):
                 continue
             tokens = test.get("command") or []
+            self.test_binaries[test["name"]] = (number, self.binaries_of(tokens))
             stage = FINAL_STAGE
             for candidate in STAGES:
                 paths = [os.path.join(self.build, b) for b in candidate.binaries]
-                # A binary runs as the command or as a -DTOOL=<path> of a cmake -P check.
-                if any(t == p or t.endswith("=" + p) for t in tokens for p in paths):
+                if any(fnmatch.fnmatchcase(b, p) for b in self.binaries_of(tokens) for p in paths):
                     stage = candidate.name
             for candidate in STAGES:
                 if candidate.names and re.search(candidate.names, test["name"]):
@@ -264,6 +294,24 @@ class Campaign:
                     return failed
         return []
 
+    def run_known_killers(self, mutant):
+        """The tests that killed this mutant before (its Killed-by: lines), built alone (only
+        their binaries) and run first: when one fails again the mutant is killed at the cost of
+        one small build. When none does (the tests changed), the stages decide, as without."""
+        known = [self.test_binaries[t] for t in mutant.killed_by if t in self.test_binaries]
+        binaries = sorted({b for _, bs in known for b in bs})
+        if not known or not binaries or self.compile([], binaries).returncode != 0:
+            return False
+        tests = [(number, name) for name in mutant.killed_by if name in self.test_binaries
+                 for number in [self.test_binaries[name][0]]]
+        quick = all(self.durations[name] <= QUICK_TEST_SECONDS for _, name in tests)
+        failed, _ = self.run_tests("known-killers", tests,
+                                   QUICK_TEST_TIMEOUT if quick else self.timeout,
+                                   stop_on_failure=True)
+        if failed:
+            mutant.outcome, mutant.detail, mutant.killers = "killed", "known killer", failed
+        return bool(failed)
+
     def stages(self):
         return [(stage.name, stage.targets) for stage in STAGES] + [(FINAL_STAGE, [])]
 
@@ -308,6 +356,8 @@ class Campaign:
             return
         try:
             run(self.git_apply + [mutant.path], self.source)
+            if self.run_known_killers(mutant):
+                return
             for stage, targets in self.stages():
                 if not self.stage_tests[stage]:
                     continue
@@ -379,6 +429,12 @@ def parse_arguments():
     parser.add_argument("--work", default=os.path.join(ROOT, "build-mutants"),
                         help="scratch copy and its build folder (default build-mutants/)")
     parser.add_argument("--jobs", type=int, default=2, help="parallel builds and tests (default 2)")
+    parser.add_argument("--skip-equivalents", action="store_true",
+                        help="leave out the mutants marked Equivalent (each costs a run of every "
+                             "default test, to show it still survives)")
+    parser.add_argument("--record-killers", action="store_true",
+                        help="write each killed mutant's killing tests into its patch's "
+                             "Killed-by: line (they run first next time)")
     return parser.parse_args()
 
 
@@ -394,6 +450,8 @@ def main():
             print("scripts/mutants: no mutant selected in %s" % args.mutants, file=sys.stderr)
             return 2
         mutants = [read_mutant(p) for p in patches]
+        if args.skip_equivalents:
+            mutants = [m for m in mutants if not m.equivalent]
         campaign = Campaign(args)
         started = time.monotonic()
         os.makedirs(campaign.source, exist_ok=True)
@@ -404,7 +462,12 @@ def main():
             log("[%d/%d] %s: %s in %.0f s %s" % (i, len(mutants), mutant.name, mutant.outcome,
                                                mutant.seconds,
                                                ", ".join(mutant.killers) or mutant.detail))
-        return campaign.report(mutants, time.monotonic() - started)
+        status = campaign.report(mutants, time.monotonic() - started)
+        if args.record_killers:
+            for mutant in mutants:
+                if mutant.outcome == "killed" and mutant.killers != mutant.killed_by:
+                    record_killers(mutant)
+        return status
     except CampaignError as error:
         print("scripts/mutants: %s" % error, file=sys.stderr)
         return 2

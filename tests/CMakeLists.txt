@@ -1,8 +1,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One executable for the library's unit tests: each file tests one idea.
-add_executable(celldda_tests
+# The library's unit tests: each file tests one idea and is an executable of its own,
+# celldda_test_<file>, so that a change to one header rebuilds only the files that include it
+# and one test can be built and run alone (scripts/mutants builds a mutant's known killer first).
+set(celldda_unit_test_files
   contract_examples_test.cpp
   enum_names_test.cpp
   error_free_test.cpp
@@ -21,13 +23,19 @@ add_executable(celldda_tests
   time_scaling_extremes_test.cpp
   tree_early_stop_test.cpp
   tree_traversal_test.cpp
-  zero_crossing_refine_test.cpp)
-target_link_libraries(celldda_tests PRIVATE celldda::celldda celldda_project_options GTest::gtest_main)
-target_include_directories(celldda_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(celldda_tests PRIVATE
-  CELLDDA_CONTRACT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/contract"
-  CELLDDA_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-gtest_discover_tests(celldda_tests)
+  zero_crossing_refine_test.cpp
+)
+foreach(file IN LISTS celldda_unit_test_files)
+  string(REGEX REPLACE "_test\\.cpp$" "" name "${file}")
+  add_executable(celldda_test_${name} ${file})
+  target_link_libraries(celldda_test_${name} PRIVATE celldda::celldda celldda_project_options
+                                                     GTest::gtest_main)
+  target_include_directories(celldda_test_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(celldda_test_${name} PRIVATE
+    CELLDDA_CONTRACT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/contract"
+    CELLDDA_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  gtest_discover_tests(celldda_test_${name})
+endforeach()
 if(CELLDDA_BUILD_TOOLS)
   add_subdirectory(tool)
 endif()

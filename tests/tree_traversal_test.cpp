@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <optional>
@@ -311,6 +312,28 @@ TEST(TreeTraversalSemiInfinite, TiledTreeIsTheFlatTraversalUpToPastTheTree) {
   }
 }
 
+// A direction so small that the ray leaves the tree's bounds only after T's largest finite
+// time: t1 = +inf is the largest finite T (tree_dda.hpp), so the answers are the flat
+// traversal's up to that time, not up to the exact instant of the far face (past the range of
+// T). One top-level tile fills x in [0, 32); with d_x = 2^-124 (float) or 2^-1020 (double) the
+// boundary x = 16 is crossed at 2^128 or 2^1024, just past the largest finite T.
+TEST(TreeTraversalSemiInfinite, TinyDirectionLeavesTheTreeAfterTheLargestTime) {
+  testing::SetTree<3> tree({5, 3, 1});
+  ASSERT_TRUE(tree.add_tile(0, {0, 0, 0}));
+  for (Convention convention : {Convention::cell, Convention::node}) {
+    const Ray<float> ray_f{{0.25f, 1.25f, 2.25f}, {0x1p-124f, 0, 0}, 0,
+                           std::numeric_limits<float>::infinity()};
+    Ray<float> finite_f = ray_f;
+    finite_f.t1 = std::numeric_limits<float>::max();
+    EXPECT_TRUE(check_ray(tree, ray_f, finite_f, convention));
+    const Ray<double> ray{{0.25, 1.25, 2.25}, {0x1p-1020, 0, 0}, 0,
+                          std::numeric_limits<double>::infinity()};
+    Ray<double> finite = ray;
+    finite.t1 = std::numeric_limits<double>::max();
+    EXPECT_TRUE(check_ray(tree, ray, finite, convention));
+  }
+}
+
 // Rays that start, end or touch on the faces of the tree's bounds, or pass beside them on an
 // axis they do not move along: the clip's closed and open ends, against the flat traversal.
 // One top-level tile fills the bounds, voxels 0 .. 15: the box [-h, 16 - h) on every axis.
@@ -346,6 +369,67 @@ TEST(TreeTraversalClip, RaysOnTheBoundsFacesAreTheFlatTraversalFiltered) {
       EXPECT_TRUE(check_ray(tree, ray_f, ray_f, convention));
     }
   }
+}
+
+// Rays that start within a rounding of the far face they leave by: t0 = RN(t*), t* the exact
+// instant at which the ray leaves the tree's bounds, so the clip decides t0 against t* by the
+// exact tie test (their rounded times are equal). Below t* the clipped ray is one zero-length
+// entry in the last voxel; above it, nothing. The origins are chosen so that n = face - o is
+// exact; fma(3, t0, -n) = 3 t0 - n rounded once has the exact sign, so the test knows which
+// side each case is on, and asserts that both occur.
+TEST(TreeTraversalClip, StartsWithinARoundingOfTheFarFace) {
+  testing::SetTree<3> tree({4, 2, 1});
+  ASSERT_TRUE(tree.add_tile(0, {0, 0, 0}));
+  int inside = 0, outside = 0;
+  for (Convention convention : {Convention::cell, Convention::node}) {
+    const double h = convention == Convention::cell ? 0.5 : 0;
+    const double face = 16 - h;  // the upper face of voxel 15
+    for (int k = 1; k <= 24; ++k) {
+      const double o = 0.25 + k * 0x1p-20 - h;  // 16 - h - o is exact in float and double
+      const double n = face - o;
+      const double t0 = n / 3;
+      const Ray<double> ray{{o, 0.5 - h, 0.5 - h}, {3, 0, 0}, t0, t0 + 1};
+      (std::fma(3, t0, -n) < 0 ? inside : outside) += 1;
+      EXPECT_TRUE(check_ray(tree, ray, ray, convention));
+      const float t0_f = static_cast<float>(n) / 3;
+      const Ray<float> ray_f{{float(o), float(0.5 - h), float(0.5 - h)}, {3, 0, 0}, t0_f, t0_f + 1};
+      (std::fma(3, double(t0_f), -n) < 0 ? inside : outside) += 1;
+      EXPECT_TRUE(check_ray(tree, ray_f, ray_f, convention));
+    }
+  }
+  EXPECT_GT(inside, 0);
+  EXPECT_GT(outside, 0);
+}
+
+// Rays that enter the tree's bounds through a corner's two faces at instants whose rounded
+// times are equal but which differ exactly, x moving down: the clip orders the two crossings by
+// the exact tie test, whose cross-multiplication must keep sign(d_x d_y). The tile fills x in
+// [-16, 0), y in [0, 16); the ray enters through the upper x face at t_x = n_x / 3 (d_x = -3)
+// and the lower y face at t_y = n_y / 7, n_y = fl(fl(7 n_x) / 3) so that the two nearly agree.
+// n_x is a multiple of 2^-51 in [1, 1.25), so the origins are exact, and 7 n_x - 3 n_y is
+// computed exactly (each product's error by fma, the rounded products' difference exact by
+// Sterbenz, the errors multiples of 2^-51 of at most that size), so the test knows which
+// crossing is later, and asserts that both orders occur among the cases whose rounded times tie.
+TEST(TreeTraversalClip, CornerEntriesWhoseRoundedTimesTie) {
+  testing::SetTree<3> tree({4, 2, 1});
+  ASSERT_TRUE(tree.add_tile(0, {-16, 0, 0}));
+  int x_later = 0, y_later = 0;
+  for (Convention convention : {Convention::cell, Convention::node}) {
+    const double h = convention == Convention::cell ? 0.5 : 0;
+    for (std::int64_t k = 1; k <= 4000; ++k) {
+      const double n_x = 1 + static_cast<double>(k * 2654435761 % (std::int64_t{1} << 49)) * 0x1p-51;
+      const double n_y = 7 * n_x / 3;
+      if (n_x / 3 != n_y / 7) continue;  // the rounded times must tie
+      const double a = 7 * n_x, b = 3 * n_y;
+      const double exact = (a - b) + (std::fma(7, n_x, -a) - std::fma(3, n_y, -b));
+      if (exact == 0) continue;
+      (exact > 0 ? x_later : y_later) += 1;
+      const Ray<double> ray{{-h + n_x, -h - n_y, 0.5 - h}, {-3, 7, 0}, 0, 4};
+      EXPECT_TRUE(check_ray(tree, ray, ray, convention));
+    }
+  }
+  EXPECT_GT(x_later, 0);
+  EXPECT_GT(y_later, 0);
 }
 
 // Rejections: the reasons of validate(), with infinite t allowed.

@@ -23,6 +23,7 @@
 #include <openvdb/openvdb.h>
 
 #include "celldda/tree/zero_crossing.hpp"
+#include "celldda/world/world_tree.hpp"
 #include "celldda_nanovdb/tree_view.hpp"
 #include "celldda_nanovdb/world.hpp"
 #include "celldda_openvdb/tree_view.hpp"
@@ -212,10 +213,12 @@ class GridCheck {
             testing::query_difference(query, nano, want), ray, convention, world, n, testing::query_name(query), out);
     }
     if constexpr (tree::has_values_v<OpenView> && tree::has_values_v<NanoView>) {
-      if (!job_.zero_crossing || world) return;
+      if (!job_.zero_crossing) return;
       const auto want_crossing = reference.zero_crossing(active);
-      auto open_crossing = tree::first_zero_crossing(open_, ray, convention);
-      auto nano_crossing = tree::first_zero_crossing(nano_, ray, convention);
+      auto open_crossing = world ? tree::first_zero_crossing(open_, open_map_, ray, convention)
+                                 : tree::first_zero_crossing(open_, ray, convention);
+      auto nano_crossing = world ? tree::first_zero_crossing(nano_, nano_map_, ray, convention)
+                                 : tree::first_zero_crossing(nano_, ray, convention);
       const auto corrupt_crossing = [&](auto& c) {
         if (options_.corrupt == "zero-crossing" && c.outcome == tree::CrossingOutcome::found)
           c.crossing.entry.t_enter = nudged(c.crossing.entry.t_enter);

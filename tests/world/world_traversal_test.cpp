@@ -6,8 +6,10 @@
 // to index space first (what OpenVDB's worldToIndex does) gives other answers; rejections.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <iterator>
+#include <limits>
 #include <random>
 #include <set>
 #include <string>
@@ -154,6 +156,48 @@ TEST(WorldTraversal, StartNearANonRepresentableBoundary) {
   EXPECT_EQ(exact.entries[0].t_exit, 3 * 0x1p-56);
   EXPECT_EQ(naive.entries[0].ijk, (Index3{3, 0, 0}));
   EXPECT_EQ(naive.entries[0].t_exit, 0x1p-51 / 10);
+}
+
+// Origins within a few ulps of a world boundary W(m) = T + s m on one axis, the boundary a
+// random half-integer or integer m: the numerator N = (T - o) + s m of that crossing cancels to
+// a few ulps of o, so its low parts decide its rounding (the pair sum of world_exact.hpp keeps
+// every one of them). Seeded random maps, directions toward and away from the boundary, both
+// precisions and conventions, against the oracle.
+template <class T>
+void check_origins_beside_boundaries(std::uint64_t seed, int rays) {
+  std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
+  std::mt19937_64 random(seed);
+  std::uniform_int_distribution<int> axis_of(0, 2), steps(-3, 3), boundary(-40, 40);
+  std::uniform_real_distribution<double> speed(-8, 8);
+  std::uint64_t entries = 0;
+  for (int i = 0; i < rays; ++i) {
+    const world::AxisMap map = testing::random_map(random);
+    Ray<T> ray = testing::random_world_ray<T>(random, map);
+    const int a = axis_of(random);
+    const double m = 0.5 * boundary(random);
+    T o = static_cast<T>(map.translation()[a] + map.scale()[a] * m);
+    for (int k = steps(random); k != 0; k += k > 0 ? -1 : 1)
+      o = std::nextafter(o, k > 0 ? std::numeric_limits<T>::infinity() : -std::numeric_limits<T>::infinity());
+    ray.origin[a] = o;
+    ray.direction[a] = static_cast<T>(map.scale()[a] * speed(random));
+    ray.t0 = 0;
+    ray.t1 = 1;
+    for (Convention convention : {Convention::cell, Convention::node}) {
+      const Grid grid{convention, 0};
+      const auto list = world_list(ray, map, grid);
+      ASSERT_EQ(differs_from_oracle(list, ray, map, grid), "");
+      entries += list.entries.size();
+    }
+  }
+  EXPECT_GT(entries, static_cast<std::uint64_t>(rays));
+}
+
+TEST(WorldTraversal, OriginsBesideWorldBoundariesInDouble) {
+  check_origins_beside_boundaries<double>(20261218, 400);
+}
+
+TEST(WorldTraversal, OriginsBesideWorldBoundariesInFloat) {
+  check_origins_beside_boundaries<float>(20261219, 400);
 }
 
 // Ties: from the origin T along s (1, 1, 1), s (1, 2, -1), ... every boundary at integer u is
