@@ -347,6 +347,8 @@ TEST(TreeTraversalClip, RaysOnTheBoundsFacesAreTheFlatTraversalFiltered) {
   };
   const Case cases[] = {
       {"beside, not moving on y", {0.5, 20, 0.5}, {1, 0, 0}, 0, 10},
+      {"on the upper face, not moving on y", {0.5, 16, 0.5}, {1, 0, 0}, 0, 10},
+      {"on the lower face, not moving on y", {0.5, 0, 0.5}, {1, 0, 0}, 0, 10},
       {"starts on the lower face", {-1, 0.5, 0.5}, {1, 0, 0}, 1, 5},
       {"ends on the upper face", {0.5, 0.5, 0.5}, {1, 0, 0}, 0, 15.5},
       {"ends on the lower face, moving down", {5.5, 0.5, 0.5}, {-1, 0, 0}, 0, 5.5},

@@ -134,6 +134,42 @@ TEST(WorldTree, QueriesAreTheFlatWorldTraversalFiltered) {
   EXPECT_GT(active_met, static_cast<std::uint64_t>(checked));
 }
 
+// A ray that does not move on y and lies on the world plane of a face of the tree's bounds, a
+// tile filling voxels 0 .. 15: on the lower face it is inside the half-open box, on the upper
+// face outside it, where it meets no block at all. The maps' components are binary fractions,
+// so each face's world coordinate is a double and the origin lies on it exactly; the second
+// map mirrors x and z.
+TEST(WorldTree, NonMovingAxisOnAFaceOfTheBounds) {
+  testing::SetTree<3> tree({4, 2, 1});
+  ASSERT_TRUE(tree.add_tile(0, {0, 0, 0}));
+  const world::AxisMap maps[] = {testing::axis_map({1.5, 1.5, 1.5}, {0.25, 0.25, 0.25}),
+                                 testing::axis_map({3, -2, 0.5}, {-0.5, 0.5, -0.125})};
+  for (const world::AxisMap& map : maps) {
+    for (Convention convention : {Convention::cell, Convention::node}) {
+      const double h = convention == Convention::cell ? 0.5 : 0;
+      const auto world = [&](int a, double u) { return map.translation()[a] + map.scale()[a] * u; };
+      for (const double face : {-h, 16 - h}) {
+        const Ray<double> ray{{world(0, -1 - h), world(1, face), world(2, 8)},
+                              {map.scale()[0], 0, 0}, 0, 20};
+        int visits = 0;
+        tree::for_each_node(tree, map, ray, convention, [&](const tree::NodeVisit<double>&) {
+          ++visits;
+          return true;
+        });
+        const auto first = tree::first_active(tree, map, ray, convention);
+        if (face < 0) {
+          EXPECT_GT(visits, 0) << testing::ray_text(ray);
+          ASSERT_TRUE(first.has_value()) << testing::ray_text(ray);
+          EXPECT_EQ(first->ijk, (Index3{0, 0, 8})) << testing::ray_text(ray);
+        } else {
+          EXPECT_EQ(visits, 0) << testing::ray_text(ray);
+          EXPECT_FALSE(first.has_value()) << testing::ray_text(ray);
+        }
+      }
+    }
+  }
+}
+
 TEST(WorldTree, IdentityMapGivesTheIndexSpaceAnswers) {
   const std::uint64_t seed = 99;
   std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
