@@ -148,7 +148,8 @@ TEST(WorldTree, NonMovingAxisOnAFaceOfTheBounds) {
     for (Convention convention : {Convention::cell, Convention::node}) {
       const double h = convention == Convention::cell ? 0.5 : 0;
       const auto world = [&](int a, double u) { return map.translation()[a] + map.scale()[a] * u; };
-      for (const double face : {-h, 16 - h}) {
+      for (const bool upper : {false, true}) {
+        const double face = upper ? 16 - h : -h;
         const Ray<double> ray{{world(0, -1 - h), world(1, face), world(2, 8)},
                               {map.scale()[0], 0, 0}, 0, 20};
         int visits = 0;
@@ -157,7 +158,7 @@ TEST(WorldTree, NonMovingAxisOnAFaceOfTheBounds) {
           return true;
         });
         const auto first = tree::first_active(tree, map, ray, convention);
-        if (face < 0) {
+        if (!upper) {
           EXPECT_GT(visits, 0) << testing::ray_text(ray);
           ASSERT_TRUE(first.has_value()) << testing::ray_text(ray);
           EXPECT_EQ(first->ijk, (Index3{0, 0, 8})) << testing::ray_text(ray);
