@@ -429,9 +429,9 @@ def parse_arguments():
     parser.add_argument("--work", default=os.path.join(ROOT, "build-mutants"),
                         help="scratch copy and its build folder (default build-mutants/)")
     parser.add_argument("--jobs", type=int, default=2, help="parallel builds and tests (default 2)")
-    parser.add_argument("--skip-equivalents", action="store_true",
-                        help="leave out the mutants marked Equivalent (each costs a run of every "
-                             "default test, to show it still survives)")
+    parser.add_argument("--check-equivalents", action="store_true",
+                        help="also run the mutants marked Equivalent (each costs a run of every "
+                             "default test, and only shows that it still survives)")
     parser.add_argument("--record-killers", action="store_true",
                         help="write each killed mutant's killing tests into its patch's "
                              "Killed-by: line (they run first next time)")
@@ -450,8 +450,15 @@ def main():
             print("scripts/mutants: no mutant selected in %s" % args.mutants, file=sys.stderr)
             return 2
         mutants = [read_mutant(p) for p in patches]
-        if args.skip_equivalents:
-            mutants = [m for m in mutants if not m.equivalent]
+        skipped = [m for m in mutants if m.equivalent and not args.check_equivalents]
+        mutants = [m for m in mutants if m not in skipped]
+        for mutant in skipped:
+            log("celldda mutants: %s is marked equivalent, not run (--check-equivalents runs it)" %
+                mutant.name)
+        if not mutants:
+            print("scripts/mutants: only mutants marked equivalent selected; add "
+                  "--check-equivalents", file=sys.stderr)
+            return 2
         campaign = Campaign(args)
         started = time.monotonic()
         os.makedirs(campaign.source, exist_ok=True)
