@@ -22,9 +22,10 @@ celldda_require_packages() {
 
 # What building and testing the library, the tool, the oracle and the properties needs; OpenVDB
 # and NanoVDB (whose CMake find module needs TBB and Boost.Iostreams) for the peer modes and the
-# test that seed mode is OpenVDB's math::DDA; python3 for the gate's candidate tests.
+# test that seed mode is OpenVDB's math::DDA; libpng for `celldda render`; python3 for the gate's
+# candidate tests.
 celldda_build_packages=(g++ cmake ninja-build libgtest-dev libcgal-dev libgmp-dev libmpfr-dev
-  librapidcheck-dev libopenvdb-dev libnanovdb-dev libtbb-dev libboost-iostreams-dev python3)
+  librapidcheck-dev libpng-dev libopenvdb-dev libnanovdb-dev libtbb-dev libboost-iostreams-dev python3)
 # The fuzz targets and the sanitizer builds (clang with libFuzzer and the sanitizer runtimes).
 celldda_fuzz_packages=(clang libclang-rt-14-dev)
 # The benchmarks, their OpenVDB and NanoVDB baselines and the report's plot.

@@ -9,6 +9,13 @@ target_compile_definitions(celldda_tool PRIVATE CELLDDA_VERSION="${PROJECT_VERSI
 if(TARGET celldda_peers)
   target_link_libraries(celldda_tool PRIVATE celldda_peers)
 endif()
+# `celldda render --slice`, when libpng is found (Debian's libpng-dev).
+find_package(PNG)
+if(PNG_FOUND)
+  target_sources(celldda_tool PRIVATE render_slice_command.cpp canvas.cpp bitmap_font.cpp png_file.cpp)
+  target_link_libraries(celldda_tool PRIVATE PNG::PNG)
+  target_compile_definitions(celldda_tool PRIVATE CELLDDA_HAVE_PNG)
+endif()
 # The test scenes, `celldda scene` and `celldda trace --grid`, when OpenVDB and NanoVDB are found.
 add_subdirectory(scenes)
 if(TARGET celldda_scenes)

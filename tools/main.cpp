@@ -1,8 +1,11 @@
-// celldda: the command-line tool. Subcommands: trace, scene.
+// celldda: the command-line tool. Subcommands: trace, scene, render --slice.
 #include <cstdio>
 #include <cstring>
 
 #include "trace_command.hpp"
+#ifdef CELLDDA_HAVE_PNG
+#include "render_slice_command.hpp"
+#endif
 #ifdef CELLDDA_HAVE_GRIDS
 #include "scene_command.hpp"
 #endif
@@ -23,6 +26,9 @@ const char* const usage =
     "           an OpenVDB or NanoVDB grid)\n"
     "  scene    write a deterministic test scene (.vdb, .nvdb);\n"
     "           'celldda scene --help' lists the kinds and options\n"
+    "  render   --slice: draw one plane of index space, a ray, and the cells celldda, a\n"
+    "           node DDA and the seed's +1/2 recipe visit (PNG); 'celldda render --slice\n"
+    "           --help' lists its options\n"
     "\n"
     "  -h, --help     this text\n"
     "  --version      the version\n";
@@ -57,6 +63,16 @@ int main(int argc, char** argv) {
     std::fputs("celldda scene: needs a build with OpenVDB and NanoVDB; this one has neither\n", stderr);
     return 2;
 #endif
+  }
+  if (std::strcmp(command, "render") == 0) {
+#ifdef CELLDDA_HAVE_PNG
+    if (celldda::tool::asks_for_slice(argc - 2, argv + 2)) return celldda::tool::run_render_slice(argc - 2, argv + 2);
+    std::fputs("celldda render: this build draws only --slice (one plane of index space);\n"
+               "see 'celldda render --slice --help'\n", stderr);
+#else
+    std::fputs("celldda render: needs a build with libpng; this one has none\n", stderr);
+#endif
+    return 2;
   }
   std::fprintf(stderr, "celldda: unknown command '%s'\n%s", command, usage);
   return 2;

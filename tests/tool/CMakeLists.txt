@@ -155,3 +155,83 @@ if(TARGET celldda_scenes AND TARGET celldda_oracle_trees)
   tool_test(grid_trace_help 0 ARGS trace --help
     MATCH "--grid FILE.*--active.*--first.*--spans.*--nodes.*--zero-crossing.*--world")
 endif()
+
+# `celldda render --slice` (built with libpng): each picture read back whole with libpng, every
+# count the command prints checked against `celldda trace` on the same ray, and each refusal
+# leaving no file (render_slice_check.cmake).
+find_package(PNG)
+if(PNG_FOUND)
+  add_executable(celldda_png_read_check png_read_check.cpp)
+  target_link_libraries(celldda_png_read_check PRIVATE PNG::PNG celldda_project_options)
+  set(slice_dir ${CMAKE_CURRENT_BINARY_DIR}/render_slice)
+  set(slice_check -DTOOL=$<TARGET_FILE:celldda_tool> -P ${here}/render_slice_check.cmake)
+  # name|ray (empty: the built-in one)|more arguments separated by ^
+  set(slice_draws
+    "built_in||"
+    "built_in.double||--precision^double"
+    # o + 1/2 rounds to a whole voxel in float (ties to even: x down, y up); the ray starts on
+    # a node corner, so the node DDA's list starts with a zero-length entry.
+    "large_coordinates.float|8388608 8388611 0 2 -1 0 0 3|"
+    "large_coordinates.double|8388608 8388611 0 2 -1 0 0 3|--precision^double"
+    "general.double|0.1 0.7 0.3 0.37 -0.91 0 -2 5.5|--precision^double^--cells^12^--pixels-per-cell^16"
+    # On the cell boundary x = 3.5 (the + side's cell), dz = -0.
+    "on_a_cell_boundary|3.5 -2.5 7 0 1 -0 0 4|--cells=5^--pixels-per-cell=9"
+    # t0 = t1 on a cell corner: one zero-length entry each.
+    "one_instant|1.5 1.5 0 1 -1 0 0 0|--cells^2^--pixels-per-cell^256")
+  foreach(draw IN LISTS slice_draws)
+    string(REPLACE "|" ";" fields "${draw}")
+    list(GET fields 0 name)
+    list(GET fields 1 ray)
+    list(GET fields 2 more)
+    string(REPLACE "^" "|" more "${more}")
+    set(definitions -DMODE=draw -DREADER=$<TARGET_FILE:celldda_png_read_check> -DDIR=${slice_dir}/${name} "-DARGS=${more}")
+    if(NOT ray STREQUAL "")
+      list(APPEND definitions "-DRAY=${ray}")
+    endif()
+    add_test(NAME tool.render_slice.draws.${name} COMMAND ${CMAKE_COMMAND} ${definitions} ${slice_check})
+  endforeach()
+  # name|message (a regular expression)|ray (empty: none given)|more arguments separated by ^
+  set(slice_refusals
+    "dz_not_zero|--ray must lie in a plane z = const: its dz is 0.5, not 0|0 0 0 1 1 0.5 0 1|"
+    "nan|--ray .* holds a non-finite number|0 nan 0 1 0 0 0 1|"
+    "infinite_t1|--ray .* holds a non-finite number|0 0 0 1 0 0 0 inf|"
+    "float_overflow|--ray .* holds a non-finite number .in float.|1e39 0 0 1 0 0 0 1|"
+    "seven_numbers|--ray takes eight numbers|0 0 0 1 0 0 0|"
+    "zero_direction|the ray cannot be traced .celldda.: zero direction|0 0 0 0 0 0 0 1|"
+    "reversed_range|the ray cannot be traced .celldda.: t0 greater than t1|0 0 0 1 0 0 1 0|"
+    "index_out_of_range|the ray cannot be traced .celldda.: index outside the 32-bit range|3e9 0 0 1 0 0 0 1|"
+    "too_many_cells|the ray crosses more than 1000000 cells|0 0 0 1 0 0 0 3e6|"
+    "unwritable|cannot write .*/no-such-dir/slice.png: No such file or directory||--output^@DIR@/no-such-dir/slice.png"
+    "output_is_a_directory|cannot write .*/taken: Is a directory||--output^@DIR@/taken"
+    "no_output|--output is required||"
+    "empty_output|--output takes a file name||--output="
+    "cells_too_few|--cells takes an integer from 2 to 64, not 1||--cells^1"
+    "cells_not_a_number|--cells takes an integer from 2 to 64, not ten||--cells^ten"
+    "pixels_per_cell|--pixels-per-cell takes an integer from 8 to 256, not 0||--pixels-per-cell^0"
+    "picture_too_big|--cells times --pixels-per-cell is at most 2048, not 4096||--cells^16^--pixels-per-cell^256"
+    "precision|--precision takes float or double, not half||--precision^half"
+    "unknown_option|unknown option --frobnicate||--frobnicate"
+    "missing_value|missing value for --cells||--cells")
+  foreach(refusal IN LISTS slice_refusals)
+    string(REPLACE "|" ";" fields "${refusal}")
+    list(GET fields 0 name)
+    list(GET fields 1 message)
+    list(GET fields 2 ray)
+    list(GET fields 3 more)
+    string(REPLACE "^" "|" more "${more}")
+    set(definitions -DMODE=refuse -DDIR=${slice_dir}/refuses.${name} "-DMESSAGE=${message}" "-DARGS=${more}")
+    if(NOT ray STREQUAL "")
+      list(APPEND definitions "-DRAY=${ray}")
+    endif()
+    if(name STREQUAL "output_is_a_directory")
+      list(APPEND definitions -DPREPARE=taken)
+    elseif(name MATCHES "^(no_output|empty_output)$")
+      list(APPEND definitions -DNO_OUTPUT=1)
+    endif()
+    add_test(NAME tool.render_slice.refuses.${name} COMMAND ${CMAKE_COMMAND} ${definitions} ${slice_check})
+  endforeach()
+  tool_test(render_slice_help 0 ARGS render --slice --help
+    MATCH "--ray.*--precision float.double.*--cells N.*--pixels-per-cell P.*--output FILE")
+  tool_test(render_without_slice 2 ARGS render --output x.png MATCH "celldda render: this build draws only --slice")
+  tool_test(help_lists_render 0 ARGS --help MATCH "render   --slice")
+endif()
