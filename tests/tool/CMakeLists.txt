@@ -169,10 +169,11 @@ if(PNG_FOUND)
   set(slice_draws
     "built_in||"
     "built_in.double||--precision^double"
-    # o + 1/2 rounds to a whole voxel in float (ties to even: x down, y up); the ray starts on
-    # a node corner, so the node DDA's list starts with a zero-length entry.
-    "large_coordinates.float|8388608 8388611 0 2 -1 0 0 3|"
-    "large_coordinates.double|8388608 8388611 0 2 -1 0 0 3|--precision^double"
+    # o + 1/2 rounds to a whole voxel in float (ties to even: x down, y up), and the recipe
+    # visits a row of cells beside the ray; the ray ends on a node corner, so the node DDA's
+    # list ends with a zero-length entry (contract section 3).
+    "large_coordinates.float|8388608 8388609 0 2 1 0 0 3|"
+    "large_coordinates.double|8388608 8388609 0 2 1 0 0 3|--precision^double"
     "general.double|0.1 0.7 0.3 0.37 -0.91 0 -2 5.5|--precision^double^--cells^12^--pixels-per-cell^16"
     # On the cell boundary x = 3.5 (the + side's cell), dz = -0.
     "on_a_cell_boundary|3.5 -2.5 7 0 1 -0 0 4|--cells=5^--pixels-per-cell=9"
