@@ -27,6 +27,7 @@ add_executable(celldda-oracle
 target_link_libraries(celldda-oracle PRIVATE celldda_oracle celldda_project_options)
 
 add_subdirectory(trees)
+add_subdirectory(points)
 add_subdirectory(gate)
 if(CELLDDA_BUILD_TESTS)
   add_subdirectory(tests)

@@ -14,6 +14,7 @@ add_executable(celldda_props
   exact_checks.cpp
   generators.cpp
   oracle_list.cpp
+  sphere_generators.cpp
   tree_generators.cpp
   approximate_modes_prop.cpp
   block_level_prop.cpp
@@ -24,13 +25,14 @@ add_executable(celldda_props
   precision_agreement_prop.cpp
   product_range_ties_prop.cpp
   range_ends_prop.cpp
+  sphere_vs_reference_prop.cpp
   translation_prop.cpp
   tree_vs_oracle_prop.cpp
   zero_length_prop.cpp)
 # tests/ for the shared test helpers (support/trace_list.hpp, support/set_tree.hpp, ...).
 target_include_directories(celldda_props PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(celldda_props PRIVATE
-  celldda_oracle rapidcheck_gtest GTest::gtest celldda_project_options)
+  celldda_oracle celldda_oracle_points rapidcheck_gtest GTest::gtest celldda_project_options)
 gtest_discover_tests(celldda_props TEST_PREFIX "props." DISCOVERY_MODE PRE_TEST)
 
 # The fuzz targets' replay build (plain g++ programs) runs their corpora in every ctest run;

@@ -1,0 +1,417 @@
+// Exact ray/sphere decisions in index space: whether a closed ball meets a ray's segment, the
+// entry time correctly rounded, and the exact order of two balls' entry times along one ray.
+//
+// Method (the style of CGAL's Intersections_3 predicates: every decision a sign of a
+// polynomial in the inputs, filtered then exact). For the ray o + t d, t in [t0, t1], and the
+// ball |p - c| <= r,
+//     f(t) = |o + t d - c|^2 - r^2 = A t^2 - 2 B t + C,   g(t) = d . (o + t d - c) = A t - B,
+//     A = d . d,  B = d . (c - o),  C = |c - o|^2 - r^2,  D = B^2 - A C,
+// with roots r1 = (B - sqrt D) / A <= v = B / A <= r2 when D >= 0. For every real t,
+//     t >= r1   <=>   f(t) <= 0  or  g(t) >= 0,                                         (*)
+// so comparing any t with r1 takes two signs, and
+//     the ball meets [t0, t1]  <=>  f(t0) <= 0, or g(t0) < 0, D >= 0 and t1 >= r1;
+//     t_in = t0 if f(t0) <= 0 (the ray starts in the ball), else r1.
+// The rounded entry RN(t_in) is found by (*) at the midpoints beside a double estimate (an
+// estimate polished by one Newton step; a bisection over the doubles when it is off), with
+// ties to even. Two entries are ordered by their rounded values when those differ (rounding
+// is monotone); equal rounded entries are ordered exactly: sign(r1_a - r1_b) =
+// sign(B_a - B_b + sqrt D_b - sqrt D_a), decided by squaring twice (degree 8 in the inputs).
+//
+// Each sign is evaluated first in double-double with a running error bound
+// (exact/filtered_value.hpp) and, only when that cannot decide, on exact expansions
+// (exact/expansion.hpp); SphereCounts records how often each path ran.
+//
+// Invariant (the input domain, checked by check_sphere_query): every coordinate of o, d and c,
+// the radius, t0 and t1 is zero or of magnitude in [2^-60, 2^60]. Then each is a multiple of
+// 2^-112 (the ulp at 2^-60), and the quantities tested are polynomials of degree at most 8
+// whose terms are multiples of at least 2^-1032 and below 2^500, so no product loses bits and
+// nothing overflows (the conditions of both arithmetics):
+//  - f and g at t0, t1 (multiples of 2^-112): f's terms multiples of 2^-448;
+//  - f and g at a candidate entry x or a midpoint beside it. A nonzero root has |r1| >= 2^-350
+//    (below): candidates are kept to |x| >= 2^-350, whose half-gaps are at least 2^-404, so
+//    (x d)^2 is a multiple of 2^(-404-112) squared = 2^-1032;
+//  - D (degree 4): multiples of 2^-448; the order's Y^2 and X^2 D (degree 8): 2^-896.
+// Magnitudes: |o|, |c|, |t| <= 2^60 and |d| <= 2^60 give |o + t d - c| < 2^122, f < 2^246,
+// |B| < 2^123, D < 2^247, Y^2 < 2^500.
+// The root floor: B and C are multiples of 2^-224 with |B| < 2^123, A < 2^122. A root t != 0
+// has C = t (2B - A t). If C != 0 then |C| >= 2^-224, and |t| < 2^-350 would give
+// |C| < 2^-350 (2^124 + 1) < 2^-224. If C == 0 the roots are 0 and 2B/A, |2B/A| > 2^-346.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "celldda/exact/expansion.hpp"
+#include "celldda/exact/filtered_value.hpp"
+#include "celldda/exact/ieee.hpp"
+#include "celldda/ray.hpp"
+
+namespace celldda::points {
+
+/// The closed ball |p - center| <= radius, in index space.
+struct Sphere {
+  std::array<double, 3> center{};
+  double radius = 0;
+};
+
+/// Why a ray/sphere query cannot be decided. `none` means it can.
+enum class SphereError : std::uint8_t {
+  none,
+  non_finite,       ///< an origin, direction, t, center or radius component is NaN or infinite
+  zero_direction,   ///< the direction is (±0, ±0, ±0)
+  reversed_range,   ///< t0 > t1
+  negative_radius,  ///< radius < 0
+  outside_domain,   ///< a nonzero input of magnitude below 2^-60 or above 2^60
+};
+
+/// The reason in words.
+constexpr const char* describe(SphereError error) {
+  switch (error) {
+    case SphereError::none: return "none";
+    case SphereError::non_finite: return "non-finite input";
+    case SphereError::zero_direction: return "zero direction";
+    case SphereError::reversed_range: return "t0 greater than t1";
+    case SphereError::negative_radius: return "negative radius";
+    case SphereError::outside_domain: return "input magnitude outside [2^-60, 2^60]";
+  }
+  return "unknown";
+}
+
+/// The domain's bounds on every nonzero input magnitude (see the invariant above).
+inline constexpr double domain_min = 0x1p-60;
+inline constexpr double domain_max = 0x1p60;
+
+/// How the decisions were reached: the evidence that the filter serves almost every case and
+/// that the exact fallback runs.
+struct SphereCounts {
+  std::uint64_t sign_tests = 0;         ///< signs of f, g, D or the order's terms
+  std::uint64_t sign_fallbacks = 0;     ///< ... of which the filter left to exact expansions
+  std::uint64_t roundings = 0;          ///< entry times r1 rounded
+  std::uint64_t rounding_searches = 0;  ///< ... of which the estimate's neighbourhood missed (bisection)
+  std::uint64_t orders = 0;             ///< entry times compared
+  std::uint64_t order_algebraic = 0;    ///< ... of which equal rounded times needed the exact order
+
+  SphereCounts& operator+=(const SphereCounts& o) {
+    sign_tests += o.sign_tests;
+    sign_fallbacks += o.sign_fallbacks;
+    roundings += o.roundings;
+    rounding_searches += o.rounding_searches;
+    orders += o.orders;
+    order_algebraic += o.order_algebraic;
+    return *this;
+  }
+};
+
+/// What one ray meets of one ball.
+struct SphereEntry {
+  SphereError error = SphereError::none;
+  bool hit = false;           ///< the closed ball meets the points at t in [t0, t1]
+  bool inside_at_t0 = false;  ///< hit at t0: the point at t0 lies in the ball (t_in = t0)
+  double t = 0;               ///< when hit: RN(t_in), t_in the smallest t in [t0, t1] in the ball
+};
+
+/// The first reason the query is outside the domain above, or none.
+inline SphereError check_sphere_query(const Ray<double>& ray, const Sphere& sphere) {
+  const std::array<double, 9> coordinates{ray.origin[0],    ray.origin[1],    ray.origin[2],
+                                          ray.direction[0], ray.direction[1], ray.direction[2],
+                                          sphere.center[0], sphere.center[1], sphere.center[2]};
+  for (double x : coordinates)
+    if (!std::isfinite(x)) return SphereError::non_finite;
+  if (!std::isfinite(ray.t0) || !std::isfinite(ray.t1) || !std::isfinite(sphere.radius))
+    return SphereError::non_finite;
+  if (ray.direction[0] == 0 && ray.direction[1] == 0 && ray.direction[2] == 0)
+    return SphereError::zero_direction;
+  if (ray.t0 > ray.t1) return SphereError::reversed_range;
+  if (sphere.radius < 0) return SphereError::negative_radius;
+  const auto in_domain = [](double x) {
+    const double m = std::fabs(x);
+    return m == 0 || (m >= domain_min && m <= domain_max);
+  };
+  for (double x : coordinates)
+    if (!in_domain(x)) return SphereError::outside_domain;
+  if (!in_domain(ray.t0) || !in_domain(ray.t1) || !in_domain(sphere.radius))
+    return SphereError::outside_domain;
+  return SphereError::none;
+}
+
+namespace detail {
+
+/// One ray and one ball: the inputs of every polynomial below.
+struct Query {
+  const Ray<double>& ray;
+  const Sphere& sphere;
+};
+
+// The polynomials, on the number type N (FilteredValue or Expansion), in the inputs' own
+// doubles; t is x + h (h = 0 for a double, half a gap for a midpoint).
+
+template <class N>
+N point_offset(const Query& q, int axis, const N& t) {  // o + t d - c on one axis
+  return N(q.ray.origin[axis]) - N(q.sphere.center[axis]) + t * N(q.ray.direction[axis]);
+}
+
+template <class N>
+N excess(const Query& q, const N& t) {  // f(t)
+  N sum = -(N(q.sphere.radius) * N(q.sphere.radius));
+  for (int axis = 0; axis < 3; ++axis) {
+    const N p = point_offset(q, axis, t);
+    sum = sum + p * p;
+  }
+  return sum;
+}
+
+template <class N>
+N slope(const Query& q, const N& t) {  // g(t) = f'(t) / 2
+  N sum{};
+  for (int axis = 0; axis < 3; ++axis)
+    sum = sum + N(q.ray.direction[axis]) * point_offset(q, axis, t);
+  return sum;
+}
+
+template <class N>
+N half_linear(const Query& q) {  // B
+  N sum{};
+  for (int axis = 0; axis < 3; ++axis)
+    sum = sum + N(q.ray.direction[axis]) * (N(q.sphere.center[axis]) - N(q.ray.origin[axis]));
+  return sum;
+}
+
+template <class N>
+N discriminant(const Query& q) {  // D = B^2 - A C
+  N a{}, c = -(N(q.sphere.radius) * N(q.sphere.radius));
+  for (int axis = 0; axis < 3; ++axis) {
+    const N d(q.ray.direction[axis]);
+    const N e = N(q.sphere.center[axis]) - N(q.ray.origin[axis]);
+    a = a + d * d;
+    c = c + e * e;
+  }
+  const N b = half_linear<N>(q);
+  return b * b - a * c;
+}
+
+template <class Expression>
+CELLDDA_COLD int exact_fallback_sign(const Expression& expression, SphereCounts* counts) {
+  if (counts) ++counts->sign_fallbacks;
+  return expression(exact::Expansion{}).sign();
+}
+
+/// The exact sign of expression(N{}) (a generic lambda building one polynomial in N): the
+/// filter first, exact expansions when it cannot decide.
+template <class Expression>
+int exact_sign(const Expression& expression, SphereCounts* counts) {
+  if (counts) ++counts->sign_tests;
+  const int filtered = expression(exact::FilteredValue{}).sign();
+  if (filtered != exact::FilteredValue::undecided) return filtered;
+  return exact_fallback_sign(expression, counts);
+}
+
+inline int excess_sign(const Query& q, double x, double h, SphereCounts* counts) {
+  return exact_sign([&](auto zero) { using N = decltype(zero); return excess(q, N(x, h)); },
+                    counts);
+}
+
+inline int slope_sign(const Query& q, double x, double h, SphereCounts* counts) {
+  return exact_sign([&](auto zero) { using N = decltype(zero); return slope(q, N(x, h)); },
+                    counts);
+}
+
+/// sign(x + h - r1) by (*), given D >= 0. f > 0 with g == 0 would put the vertex outside the
+/// ball, which D >= 0 excludes.
+inline int side_of_entry(const Query& q, double x, double h, SphereCounts* counts) {
+  const int f = excess_sign(q, x, h, counts);
+  if (f < 0) return 1;
+  const int g = slope_sign(q, x, h, counts);
+  if (f > 0) return g > 0 ? 1 : -1;
+  return g > 0 ? 1 : 0;
+}
+
+/// The smallest nonzero |r1| (the root floor above).
+inline constexpr double root_floor = 0x1p-350;
+
+/// A double near r1 in [lo, hi]: the stable root formula in double, then one Newton step on
+/// f and g evaluated in double-double. Only an estimate: side_of_entry checks it.
+inline double estimate_entry(const Query& q, double lo, double hi) {
+  double a = 0, b = 0, c = -q.sphere.radius * q.sphere.radius;
+  for (int axis = 0; axis < 3; ++axis) {
+    const double d = q.ray.direction[axis];
+    const double e = q.sphere.center[axis] - q.ray.origin[axis];
+    a += d * d;
+    b += d * e;
+    c += e * e;
+  }
+  const double s = std::sqrt(std::max(0.0, b * b - a * c));
+  double x = b > 0 ? c / (b + s) : (b - s) / a;  // (b - s)/a without cancellation
+  x = std::min(std::max(x, lo), hi);
+  if (!(x >= lo && x <= hi)) x = lo;  // a NaN estimate (0/0 at a tangent) passes min and max
+  using F = exact::FilteredValue;
+  const double f = excess(q, F(x)).estimate();
+  const double g = slope(q, F(x)).estimate();
+  if (g != 0) {
+    const double polished = x - f / (2 * g);
+    if (polished >= lo && polished <= hi) x = polished;
+  }
+  return x;
+}
+
+/// The doubles as int64 keys in the same order (±0 both 0).
+inline std::int64_t ordered_key(double x) {
+  const auto magnitude = static_cast<std::int64_t>(exact::to_bits(std::fabs(x)));
+  return x < 0 ? -magnitude : magnitude;
+}
+
+inline double from_ordered_key(std::int64_t key) {
+  const double magnitude = exact::from_bits<double>(static_cast<std::uint64_t>(key < 0 ? -key : key));
+  return key < 0 ? -magnitude : magnitude;
+}
+
+/// RN(r1), given y < r1 < next_up(y) and |y| >= root_floor: the midpoint decides, ties to
+/// even.
+inline double round_between(const Query& q, double y, SphereCounts* counts) {
+  const double up = exact::next_up(y);
+  const int side = side_of_entry(q, y, (up - y) / 2, counts);
+  if (side > 0) return y;
+  if (side < 0) return up;
+  return exact::has_even_significand(y) ? y : up;
+}
+
+/// The bisection fallback: the smallest double y in [lo, hi] with y >= r1, then the
+/// midpoint below it. side(hi) >= 0 and r1 >= lo.
+CELLDDA_COLD inline double bisect_entry(const Query& q, double lo, double hi, SphereCounts* counts) {
+  if (counts) ++counts->rounding_searches;
+  if (side_of_entry(q, lo, 0, counts) >= 0) return lo;  // r1 == lo
+  std::int64_t below = ordered_key(lo), above = ordered_key(hi);  // side < 0, side >= 0
+  while (above - below > 1) {
+    const std::int64_t middle = below + (above - below) / 2;
+    if (side_of_entry(q, from_ordered_key(middle), 0, counts) >= 0)
+      above = middle;
+    else
+      below = middle;
+  }
+  const double y = from_ordered_key(above);
+  if (side_of_entry(q, y, 0, counts) == 0) return y;
+  return round_between(q, from_ordered_key(below), counts);
+}
+
+/// RN(r1), given D >= 0 and t0 < r1 <= t1.
+inline double round_entry(const Query& q, SphereCounts* counts) {
+  if (counts) ++counts->roundings;
+  const double t0 = q.ray.t0, t1 = q.ray.t1;
+  // The candidates' side of 0, so that every candidate and midpoint has |x| >= root_floor.
+  bool positive = t0 >= 0;
+  if (!positive && t1 >= 0) {
+    const int zero = side_of_entry(q, 0, 0, counts);
+    if (zero == 0) return 0.0;
+    positive = zero < 0;
+  }
+  const double lo = positive ? std::max(t0, root_floor) : t0;
+  const double hi = positive ? t1 : std::min(t1, -root_floor);
+  double x = estimate_entry(q, lo, hi);
+  // Two moves of one double at most, then bisection. A move never leaves [lo, hi]: r1 lies
+  // in it, so its midpoints beyond lo and hi are on the known side.
+  for (int move = 0; move < 3; ++move) {
+    const double down = exact::next_down(x), up = exact::next_up(x);
+    const int below = side_of_entry(q, x, (down - x) / 2, counts);  // sign(mid_below - r1)
+    if (below > 0) {
+      x = down;
+      continue;
+    }
+    const int above = side_of_entry(q, x, (up - x) / 2, counts);
+    if (above < 0) {
+      x = up;
+      continue;
+    }
+    const bool even = exact::has_even_significand(x);
+    if (below == 0 && !even) return down;
+    if (above == 0 && !even) return up;
+    return x;
+  }
+  return bisect_entry(q, lo, hi, counts);
+}
+
+/// sign(r1_a - r1_b) exactly, given D_a, D_b >= 0 (one ray, two balls). With X = B_a - B_b,
+/// r1_a - r1_b = (X + sqrt D_b - sqrt D_a) / A.
+CELLDDA_COLD inline int compare_roots(const Query& qa, const Query& qb, SphereCounts* counts) {
+  const auto x_term = [&](auto zero) {
+    using N = decltype(zero);
+    return half_linear<N>(qa) - half_linear<N>(qb);
+  };
+  const int sx = exact_sign(x_term, counts);
+  const int sdb = exact_sign([&](auto zero) { return discriminant<decltype(zero)>(qb); }, counts);
+  // sigma = sign(X + sqrt D_b)
+  int sigma;
+  if (sx >= 0) {
+    sigma = (sx > 0 || sdb > 0) ? 1 : 0;
+  } else {
+    sigma = exact_sign([&](auto zero) {
+      const auto x = x_term(zero);
+      return discriminant<decltype(zero)>(qb) - x * x;
+    }, counts);
+  }
+  if (sigma < 0) return -1;  // X + sqrt D_b < 0 <= sqrt D_a
+  if (sigma == 0)
+    return exact_sign([&](auto zero) { return discriminant<decltype(zero)>(qa); }, counts) > 0
+               ? -1 : 0;
+  // X + sqrt D_b > 0: the sign of (X + sqrt D_b)^2 - D_a = Y + 2 X sqrt D_b.
+  const auto y_term = [&](auto zero) {
+    using N = decltype(zero);
+    const N x = x_term(zero);
+    return x * x + discriminant<N>(qb) - discriminant<N>(qa);
+  };
+  const int sy = exact_sign(y_term, counts);
+  if (sx == 0 || sdb == 0) return sy;
+  if (sy == 0 || sy == sx) return sx;
+  // Opposite signs: |Y| against 2 |X| sqrt D_b, squared.
+  return sy * exact_sign([&](auto zero) {
+    using N = decltype(zero);
+    const N y = y_term(zero);
+    const N x = x_term(zero);
+    return y * y - (x + x) * (x + x) * discriminant<N>(qb);
+  }, counts);
+}
+
+}  // namespace detail
+
+/// Whether the closed ball meets the ray's points for t in [t0, t1] (tangent rays meet it),
+/// and if so where it enters: t0 when the ray starts inside, else RN(r1) (correctly rounded,
+/// ties to even). The decisions are exact; `counts` (optional) records their paths.
+inline SphereEntry sphere_entry(const Ray<double>& ray, const Sphere& sphere,
+                                SphereCounts* counts = nullptr) {
+  SphereEntry entry;
+  entry.error = check_sphere_query(ray, sphere);
+  if (entry.error != SphereError::none) return entry;
+  const detail::Query q{ray, sphere};
+  if (detail::excess_sign(q, ray.t0, 0, counts) <= 0) {
+    entry.hit = entry.inside_at_t0 = true;
+    entry.t = ray.t0;
+    return entry;
+  }
+  // f(t0) > 0 and g(t0) >= 0: t0 lies beyond the ball (or there is none).
+  if (detail::slope_sign(q, ray.t0, 0, counts) >= 0) return entry;
+  const int disc = detail::exact_sign(
+      [&](auto zero) { return detail::discriminant<decltype(zero)>(q); }, counts);
+  if (disc < 0) return entry;
+  // Now t0 < r1: hit iff t1 >= r1, by (*).
+  if (detail::excess_sign(q, ray.t1, 0, counts) > 0 && detail::slope_sign(q, ray.t1, 0, counts) < 0)
+    return entry;
+  entry.hit = true;
+  entry.t = detail::round_entry(q, counts);
+  return entry;
+}
+
+/// The exact sign of t_in(a) - t_in(b) for two balls that the same ray hits (`ea`, `eb` are
+/// their sphere_entry results): -1 when a is entered first, 0 when both at the same time.
+/// Rounded times that differ decide (rounding is monotone); equal ones are compared exactly.
+inline int compare_entries(const Ray<double>& ray, const Sphere& a, const SphereEntry& ea,
+                           const Sphere& b, const SphereEntry& eb, SphereCounts* counts = nullptr) {
+  if (counts) ++counts->orders;
+  if (ea.t != eb.t) return ea.t < eb.t ? -1 : 1;
+  if (ea.inside_at_t0 || eb.inside_at_t0)  // t_in = t0 < r1 of the other
+    return static_cast<int>(eb.inside_at_t0) - static_cast<int>(ea.inside_at_t0);
+  if (counts) ++counts->order_algebraic;
+  return detail::compare_roots(detail::Query{ray, a}, detail::Query{ray, b}, counts);
+}
+
+}  // namespace celldda::points

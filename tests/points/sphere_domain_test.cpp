@@ -1,0 +1,76 @@
+// The query's domain (sphere_hit.hpp): each rejection names its reason and decides nothing;
+// the domain's ends themselves are accepted and decided.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "celldda/points/sphere_hit.hpp"
+
+namespace celldda::points {
+namespace {
+
+const Ray<double> plain{{0, 0, 0}, {1, 0, 0}, 0, 10};
+const Sphere unit{{5, 0, 0}, 1};
+
+SphereError error_of(const Ray<double>& ray, const Sphere& sphere) {
+  const SphereEntry e = sphere_entry(ray, sphere);
+  EXPECT_FALSE(e.hit && e.error != SphereError::none);
+  return e.error;
+}
+
+TEST(SphereDomain, EachBadInputIsRejectedWithItsReason) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  Ray<double> r = plain;
+  r.origin[1] = nan;
+  EXPECT_EQ(error_of(r, unit), SphereError::non_finite);
+  r = plain;
+  r.t1 = inf;
+  EXPECT_EQ(error_of(r, unit), SphereError::non_finite);
+  EXPECT_EQ(error_of(plain, {{5, inf, 0}, 1}), SphereError::non_finite);
+  EXPECT_EQ(error_of(plain, {{5, 0, 0}, nan}), SphereError::non_finite);
+  r = plain;
+  r.direction = {0, -0.0, 0};
+  EXPECT_EQ(error_of(r, unit), SphereError::zero_direction);
+  r = plain;
+  r.t0 = 11;
+  EXPECT_EQ(error_of(r, unit), SphereError::reversed_range);
+  EXPECT_EQ(error_of(plain, {{5, 0, 0}, -0x1p-10}), SphereError::negative_radius);
+  EXPECT_EQ(error_of(plain, {{5, 0, 0}, 0x1p61}), SphereError::outside_domain);
+  EXPECT_EQ(error_of(plain, {{5, std::nextafter(0x1p-60, 0.0), 0}, 1}),
+            SphereError::outside_domain);
+  r = plain;
+  r.direction[2] = -std::nextafter(0x1p60, inf);
+  EXPECT_EQ(error_of(r, unit), SphereError::outside_domain);
+  r = plain;
+  r.t1 = 0x1p61;
+  EXPECT_EQ(error_of(r, unit), SphereError::outside_domain);
+  r = plain;
+  r.origin[0] = std::numeric_limits<double>::denorm_min();
+  EXPECT_EQ(error_of(r, unit), SphereError::outside_domain);
+  for (SphereError e : {SphereError::non_finite, SphereError::zero_direction,
+                        SphereError::reversed_range, SphereError::negative_radius,
+                        SphereError::outside_domain})
+    EXPECT_STRNE(describe(e), "unknown");
+}
+
+TEST(SphereDomain, TheEndsOfTheDomainAreDecided) {
+  // Radius -0 is a point; 2^-60 and 2^60 are inside the domain.
+  EXPECT_TRUE(sphere_entry(plain, {{5, 0, 0}, -0.0}).hit);
+  EXPECT_FALSE(sphere_entry(plain, {{5, 0x1p-60, 0}, -0.0}).hit);
+  const SphereEntry tiny = sphere_entry(plain, {{5, 0x1p-60, 0x1p-60}, 0x1p-60});
+  EXPECT_EQ(tiny.error, SphereError::none);
+  EXPECT_FALSE(tiny.hit);  // the axis is sqrt(2) 2^-60 from the centre
+  // The largest magnitudes: enters where (x - 2^60)^2 + 2^-120 = 2^120, x ~ 2^-181, at
+  // t = 1 + 2^-241, which rounds to 1.
+  const Ray<double> long_ray{{-0x1p60, 0x1p60, 0}, {0x1p60, 0, 0}, 0, 0x1p60};
+  const SphereEntry huge = sphere_entry(long_ray, {{0x1p60, 0x1p60, 0x1p-60}, 0x1p60});
+  EXPECT_EQ(huge.error, SphereError::none);
+  EXPECT_TRUE(huge.hit);
+  EXPECT_FALSE(huge.inside_at_t0);
+  EXPECT_EQ(huge.t, 1.0);
+}
+
+}  // namespace
+}  // namespace celldda::points

@@ -1,0 +1,118 @@
+// The filter serves almost every decision on ordinary rays and balls, and the exact fallback
+// runs where it must (tangent rays, entries on midpoints, ties): the counts of SphereCounts,
+// on seeded random queries that the CORE reference also checks.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+#include "celldda/points/sphere_hit.hpp"
+#include "celldda_oracle_points/sphere_reference.hpp"
+
+namespace celldda::points {
+namespace {
+
+constexpr std::uint64_t seed = 20261216;
+constexpr int queries = 20000;
+constexpr int checked_by_reference = 400;  // CORE is slow; a prefix of the queries
+
+// A ball of radius 0.05 to 4 voxels centred in [-16, 16]^3, and a ray from a point in
+// [-40, 40]^3 aimed within two radii of the centre: about half of them hit.
+struct RandomQuery {
+  Ray<double> ray;
+  Sphere sphere;
+};
+
+RandomQuery random_query(std::mt19937_64& random) {
+  std::uniform_real_distribution<double> centre(-16, 16), start(-40, 40), radius(0.05, 4),
+      aim(-2, 2);
+  RandomQuery q;
+  q.sphere = {{centre(random), centre(random), centre(random)}, radius(random)};
+  for (int a = 0; a < 3; ++a) {
+    q.ray.origin[a] = start(random);
+    q.ray.direction[a] = q.sphere.center[a] + aim(random) * q.sphere.radius - q.ray.origin[a];
+  }
+  q.ray.t0 = 0;
+  q.ray.t1 = 2;
+  return q;
+}
+
+TEST(SphereFilterShare, TheFilterDecidesAlmostEveryRandomQuery) {
+  std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
+  std::mt19937_64 random(seed);
+  SphereCounts counts;
+  std::vector<RandomQuery> hits;
+  std::vector<SphereEntry> entries;
+  for (int i = 0; i < queries; ++i) {
+    const RandomQuery q = random_query(random);
+    const SphereEntry e = sphere_entry(q.ray, q.sphere, &counts);
+    ASSERT_EQ(e.error, SphereError::none);
+    if (i < checked_by_reference) {
+      const oracle::points::Ball b{q.sphere.center, q.sphere.radius};
+      ASSERT_EQ(e.hit, oracle::points::ball_meets_segment(q.ray, b)) << "query " << i;
+      if (e.hit) ASSERT_TRUE(oracle::points::is_rounded_entry_time(q.ray, b, e.t)) << "query " << i;
+    }
+    if (e.hit && !e.inside_at_t0) {
+      hits.push_back(q);
+      entries.push_back(e);
+    }
+  }
+  std::printf("sign tests %llu, fallbacks %llu; roundings %llu, searches %llu\n",
+              static_cast<unsigned long long>(counts.sign_tests),
+              static_cast<unsigned long long>(counts.sign_fallbacks),
+              static_cast<unsigned long long>(counts.roundings),
+              static_cast<unsigned long long>(counts.rounding_searches));
+  // A third or more of the queries enter their ball after t0, so the rounding is exercised.
+  EXPECT_GT(counts.roundings, static_cast<std::uint64_t>(queries / 3));
+  // Random doubles put no decision within the filter's bound (about 2^-100 relative) of zero
+  // and no entry within it of a midpoint: the shares below allow a thousandth.
+  EXPECT_LE(counts.sign_fallbacks * 1000, counts.sign_tests);
+  EXPECT_LE(counts.rounding_searches * 1000, counts.roundings);
+
+  // Orders on one ray: a second ball about a point of the ray, so that the ray hits it too;
+  // its entry and the first one differ after rounding except by a rare chance.
+  SphereCounts order_counts;
+  std::uniform_real_distribution<double> along(0, 2), offset(-0.5, 0.5), radius(0.05, 4);
+  int compared = 0;
+  for (std::size_t i = 0; i < hits.size(); ++i) {
+    const Ray<double>& ray = hits[i].ray;
+    Sphere other{{}, radius(random)};
+    const double tau = along(random);
+    for (int a = 0; a < 3; ++a)
+      other.center[a] = ray.origin[a] + tau * ray.direction[a] + offset(random) * other.radius;
+    const SphereEntry e = sphere_entry(ray, other, &order_counts);
+    ASSERT_TRUE(e.hit);  // the centre's offset from the ray is below its radius
+    if (e.inside_at_t0) continue;
+    const int order = compare_entries(ray, hits[i].sphere, entries[i], other, e, &order_counts);
+    if (entries[i].t != e.t)
+      EXPECT_EQ(order, entries[i].t < e.t ? -1 : 1);
+    else
+      EXPECT_EQ(order, oracle::points::compare_entry_times(
+                           ray, {hits[i].sphere.center, hits[i].sphere.radius},
+                           {other.center, other.radius}));
+    ++compared;
+  }
+  EXPECT_GT(compared, queries / 10);
+  EXPECT_LE(order_counts.order_algebraic * 1000, order_counts.orders);
+}
+
+TEST(SphereFilterShare, TangentRaysAndMidpointEntriesReachTheFallback) {
+  SphereCounts counts;
+  const Ray<double> along_x{{0, 0, 0}, {1, 0, 0}, 0, 10};
+  // Tangent: D = 0 exactly, and the entry is the vertex.
+  const SphereEntry tangent = sphere_entry(along_x, {{5, 1, 0}, 1}, &counts);
+  EXPECT_TRUE(tangent.hit);
+  EXPECT_EQ(tangent.t, 5.0);
+  const std::uint64_t after_tangent = counts.sign_fallbacks;
+  EXPECT_GT(after_tangent, 0u);
+  // Entry 4 + 2^-51 exactly on the midpoint of 4 and 4 + 2^-50: f there is exactly 0.
+  const SphereEntry midpoint = sphere_entry(along_x, {{6, 0, 0}, 2 - 0x1p-51}, &counts);
+  EXPECT_EQ(midpoint.t, 4.0);
+  EXPECT_GT(counts.sign_fallbacks, after_tangent);
+}
+
+}  // namespace
+}  // namespace celldda::points
