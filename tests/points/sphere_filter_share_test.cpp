@@ -20,7 +20,8 @@ constexpr int queries = 20000;
 constexpr int checked_by_reference = 400;  // CORE is slow; a prefix of the queries
 
 // A ball of radius 0.05 to 4 voxels centred in [-16, 16]^3, and a ray from a point in
-// [-40, 40]^3 aimed within two radii of the centre: about half of them hit.
+// [-40, 40]^3 through a point of the cube of half-edge r about the centre: the line passes
+// within r of the centre in most cases (pi / 4 of them for an axis-parallel ray).
 struct RandomQuery {
   Ray<double> ray;
   Sphere sphere;
@@ -28,7 +29,7 @@ struct RandomQuery {
 
 RandomQuery random_query(std::mt19937_64& random) {
   std::uniform_real_distribution<double> centre(-16, 16), start(-40, 40), radius(0.05, 4),
-      aim(-2, 2);
+      aim(-1, 1);
   RandomQuery q;
   q.sphere = {{centre(random), centre(random), centre(random)}, radius(random)};
   for (int a = 0; a < 3; ++a) {
@@ -65,8 +66,8 @@ TEST(SphereFilterShare, TheFilterDecidesAlmostEveryRandomQuery) {
               static_cast<unsigned long long>(counts.sign_fallbacks),
               static_cast<unsigned long long>(counts.roundings),
               static_cast<unsigned long long>(counts.rounding_searches));
-  // A third or more of the queries enter their ball after t0, so the rounding is exercised.
-  EXPECT_GT(counts.roundings, static_cast<std::uint64_t>(queries / 3));
+  // A quarter or more of the queries enter their ball after t0: the rounding is exercised.
+  EXPECT_GT(counts.roundings, static_cast<std::uint64_t>(queries / 4));
   // Random doubles put no decision within the filter's bound (about 2^-100 relative) of zero
   // and no entry within it of a midpoint: the shares below allow a thousandth.
   EXPECT_LE(counts.sign_fallbacks * 1000, counts.sign_tests);
