@@ -54,7 +54,9 @@ TEST(SphereFilterShare, TheFilterDecidesAlmostEveryRandomQuery) {
     if (i < checked_by_reference) {
       const oracle::points::Ball b{q.sphere.center, q.sphere.radius};
       ASSERT_EQ(e.hit, oracle::points::ball_meets_segment(q.ray, b)) << "query " << i;
-      if (e.hit) ASSERT_TRUE(oracle::points::is_rounded_entry_time(q.ray, b, e.t)) << "query " << i;
+      if (e.hit) {
+        ASSERT_TRUE(oracle::points::is_rounded_entry_time(q.ray, b, e.t)) << "query " << i;
+      }
     }
     if (e.hit && !e.inside_at_t0) {
       hits.push_back(q);
@@ -88,12 +90,13 @@ TEST(SphereFilterShare, TheFilterDecidesAlmostEveryRandomQuery) {
     ASSERT_TRUE(e.hit);  // the centre's offset from the ray is below its radius
     if (e.inside_at_t0) continue;
     const int order = compare_entries(ray, hits[i].sphere, entries[i], other, e, &order_counts);
-    if (entries[i].t != e.t)
+    if (entries[i].t != e.t) {
       EXPECT_EQ(order, entries[i].t < e.t ? -1 : 1);
-    else
+    } else {
       EXPECT_EQ(order, oracle::points::compare_entry_times(
                            ray, {hits[i].sphere.center, hits[i].sphere.radius},
                            {other.center, other.radius}));
+    }
     ++compared;
   }
   EXPECT_GT(compared, queries / 10);

@@ -107,7 +107,9 @@ TEST(SphereHitCases, HandAnswersAgreeWithTheReference) {
     EXPECT_EQ(oracle::points::ball_meets_segment(c.ray, reference_ball(c.sphere)), c.hit);
     if (!c.hit) continue;
     EXPECT_EQ(e.inside_at_t0, c.inside);
-    if (!std::isnan(c.t)) EXPECT_EQ(e.t, c.t) << std::hexfloat << e.t;
+    if (!std::isnan(c.t)) {
+      EXPECT_EQ(e.t, c.t) << std::hexfloat << e.t;
+    }
     EXPECT_TRUE(oracle::points::is_rounded_entry_time(c.ray, reference_ball(c.sphere), e.t))
         << std::hexfloat << e.t << " reference "
         << oracle::points::approximate_entry_time(c.ray, reference_ball(c.sphere));
