@@ -4,8 +4,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <utility>
-#include <vector>
 
 #include "celldda/exact/error_free.hpp"
 #include "generators.hpp"
@@ -147,22 +145,25 @@ rc::Gen<Ray<double>> ray_for_sphere(const Sphere& sphere) {
 }
 
 rc::Gen<Sphere> second_sphere(const Ray<double>& ray, const Sphere& first) {
-  const int moving_axes = (ray.direction[0] != 0) + (ray.direction[1] != 0) + (ray.direction[2] != 0);
-  std::vector<std::pair<std::size_t, rc::Gen<Sphere>>> choices{
-      {1, rc::gen::just(first)},
-      {2, rc::gen::exec([first] {
-         return Sphere{first.center, first.radius * *nudge_factor()};
-       })},
-      {3, rc::gen::exec([ray] {
-         const double tau = ray.t0 + (ray.t1 - ray.t0) * double(*in_range(0, 8)) / 8;
-         const double r = *radius();
-         Vector centre = along(ray.origin, ray.direction, tau);
-         for (double& x : centre) x += double(*in_range(-2, 2)) / 4 * r;  // |offset| < r
-         return Sphere{centre, r};
-       })},
-  };
-  if (moving_axes == 1) choices.push_back({4, rc::gen::just(mirror_image(ray, first))});
-  return rc::gen::weightedOneOf<Sphere>(choices);
+  const rc::Gen<Sphere> same = rc::gen::just(first);
+  const rc::Gen<Sphere> other_radius = rc::gen::exec([first] {
+    return Sphere{first.center, first.radius * *nudge_factor()};
+  });
+  const rc::Gen<Sphere> about_the_ray = rc::gen::exec([ray] {
+    const double tau = ray.t0 + (ray.t1 - ray.t0) * double(*in_range(0, 8)) / 8;
+    const double r = *radius();
+    Vector centre = along(ray.origin, ray.direction, tau);
+    for (double& x : centre) x += double(*in_range(-2, 2)) / 4 * r;  // |offset| < r
+    return Sphere{centre, r};
+  });
+  const int moving_axes =
+      (ray.direction[0] != 0) + (ray.direction[1] != 0) + (ray.direction[2] != 0);
+  if (moving_axes != 1)
+    return rc::gen::weightedOneOf<Sphere>({{1, same}, {2, other_radius}, {3, about_the_ray}});
+  return rc::gen::weightedOneOf<Sphere>({{1, same},
+                                         {2, other_radius},
+                                         {3, about_the_ray},
+                                         {4, rc::gen::just(mirror_image(ray, first))}});
 }
 
 }  // namespace celldda::props
