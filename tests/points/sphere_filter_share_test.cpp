@@ -116,6 +116,13 @@ TEST(SphereFilterShare, TangentRaysAndMidpointEntriesReachTheFallback) {
   const SphereEntry midpoint = sphere_entry(along_x, {{6, 0, 0}, 2 - 0x1p-51}, &counts);
   EXPECT_EQ(midpoint.t, 4.0);
   EXPECT_GT(counts.sign_fallbacks, after_tangent);
+  // 2^-53 inside tangent: D = 2^-52 - 2^-106 rounds to 0 in double, so the estimate is the
+  // vertex 5, 2^-26 after the entry, where g = 0 stops the Newton step: the bisection runs.
+  const Ray<double> grazing{{0, 1 - 0x1p-53, 0}, {1, 0, 0}, 0, 10};
+  const SphereEntry chord = sphere_entry(grazing, {{5, 0, 0}, 1}, &counts);
+  ASSERT_TRUE(chord.hit);
+  EXPECT_TRUE(oracle::points::is_rounded_entry_time(grazing, {{5, 0, 0}, 1}, chord.t));
+  EXPECT_GT(counts.rounding_searches, 0u);
 }
 
 }  // namespace
