@@ -24,6 +24,7 @@ set(celldda_unit_test_files
   tree_early_stop_test.cpp
   tree_traversal_test.cpp
   zero_crossing_refine_test.cpp
+  zero_crossing_test.cpp
 )
 foreach(file IN LISTS celldda_unit_test_files)
   string(REGEX REPLACE "_test\\.cpp$" "" name "${file}")
