@@ -23,8 +23,8 @@ so that the per-step fast paths are functions of their own too, not copies insid
 
 The branch figure leaves out exception edges (those gcov marks `throw`, in any instantiation),
 as gcovr's --exclude-throw-branches does; they are counted in a column of their own, and all
-branches together on a line below the table. Branches of a line that ran but whose every branch shows no
-count are dropped, as artefacts, and listed. Exclusions (scripts/coverage-exclusions.txt): a
+branches together on a line below the table. Branches of a line that ran but whose every
+branch shows no count are dropped, as artefacts, and listed. Exclusions (scripts/coverage-exclusions.txt): a
 line that matches a "lines" pattern is left out with its branches, a line that matches a
 "branches" pattern keeps its line count but not its branches. Also lists every line and branch
 still uncovered.
@@ -186,7 +186,8 @@ def main():
 
     # The branch figure is the one without exception edges, as gcovr's --exclude-throw-branches
     # reads them: an exception edge is the unwinding path of a call into a function that is not
-    # noexcept, not a branch of the source, and nothing in lib/ throws. They are counted apart.
+    # noexcept, not a branch of the source; lib/ throws nothing of its own (only an allocation
+    # can fail). They are counted apart.
     print("%-48s %15s %15s %21s" % ("file", "lines", "branches", "exception edges taken"))
     for name, f in rows:
         print("%-48s %4d/%4d %s %4d/%4d %s %4d/%4d %s" % (

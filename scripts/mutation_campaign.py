@@ -33,16 +33,16 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 # Stages in order: the targets a stage builds, the binaries (relative to the build folder)
 # whose tests it runs (both may be shell patterns), and a pattern of test names it takes
-# whatever they run. A test belongs
-# to the stage its name matches, else to the last stage whose binaries its command names, else
-# to the final stage, which builds everything and runs the rest: every default test runs in
-# exactly one stage, and only after its binaries were rebuilt for the mutant.
+# whatever they run. A test belongs to the stage its name matches, else to the last stage
+# whose binaries its command names, else to the final stage, which builds everything and runs
+# the rest: every default test runs in exactly one stage, and only after its binaries were
+# rebuilt for the mutant.
 # The unit stage builds only binaries without OpenVDB (seconds to rebuild), and most mutants die
 # there. The peer tests (seed mode against OpenVDB's own DDA, which is what catches a seed
 # mutant; only OpenVDB's math headers) come next, then the tool, whose grid commands include
-# all of OpenVDB: a mutant killed by the unit or peer tests never pays for rebuilding those. The outside-candidate tests run the
-# gate too but take minutes (Python candidates, timeouts): they come after the properties. A
-# target this configuration lacks is left out.
+# all of OpenVDB: a mutant killed by the unit or peer tests never pays for rebuilding those.
+# The outside-candidate tests run the gate too but take minutes (Python candidates, timeouts):
+# they come after the properties. A target this configuration lacks is left out.
 @dataclass
 class Stage:
     name: str
@@ -298,12 +298,11 @@ class Campaign:
         """The tests that killed this mutant before (its Killed-by: lines), built alone (only
         their binaries) and run first: when one fails again the mutant is killed at the cost of
         one small build. When none does (the tests changed), the stages decide, as without."""
-        known = [self.test_binaries[t] for t in mutant.killed_by if t in self.test_binaries]
-        binaries = sorted({b for _, bs in known for b in bs})
-        if not known or not binaries or self.compile([], binaries).returncode != 0:
+        known = [name for name in mutant.killed_by if name in self.test_binaries]
+        binaries = sorted({b for name in known for b in self.test_binaries[name][1]})
+        if not binaries or self.compile([], binaries).returncode != 0:
             return False
-        tests = [(number, name) for name in mutant.killed_by if name in self.test_binaries
-                 for number in [self.test_binaries[name][0]]]
+        tests = [(self.test_binaries[name][0], name) for name in known]
         quick = all(self.durations[name] <= QUICK_TEST_SECONDS for _, name in tests)
         failed, _ = self.run_tests("known-killers", tests,
                                    QUICK_TEST_TIMEOUT if quick else self.timeout,
