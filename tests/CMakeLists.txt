@@ -12,6 +12,7 @@ set(celldda_unit_test_files
   exact_signs_test.cpp
   fast_mode_subnormal_direction_test.cpp
   fast_worst_cases_test.cpp
+  filtered_value_test.cpp
   hand_worked_test.cpp
   instant_test.cpp
   invariance_test.cpp

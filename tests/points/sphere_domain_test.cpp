@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <limits>
+#include <set>
+#include <string>
 
 #include "celldda/points/sphere_hit.hpp"
 
@@ -24,6 +26,9 @@ TEST(SphereDomain, EachBadInputIsRejectedWithItsReason) {
   const double inf = std::numeric_limits<double>::infinity();
   Ray<double> r = plain;
   r.origin[1] = nan;
+  EXPECT_EQ(error_of(r, unit), SphereError::non_finite);
+  r = plain;
+  r.t0 = nan;
   EXPECT_EQ(error_of(r, unit), SphereError::non_finite);
   r = plain;
   r.t1 = inf;
@@ -49,10 +54,19 @@ TEST(SphereDomain, EachBadInputIsRejectedWithItsReason) {
   r = plain;
   r.origin[0] = std::numeric_limits<double>::denorm_min();
   EXPECT_EQ(error_of(r, unit), SphereError::outside_domain);
-  for (SphereError e : {SphereError::non_finite, SphereError::zero_direction,
+}
+
+TEST(SphereDomain, EachReasonHasItsOwnWords) {
+  std::set<std::string> names;
+  for (SphereError e : {SphereError::none, SphereError::non_finite, SphereError::zero_direction,
                         SphereError::reversed_range, SphereError::negative_radius,
                         SphereError::outside_domain})
-    EXPECT_STRNE(describe(e), "unknown");
+    names.insert(describe(e));
+  EXPECT_EQ(names.size(), 6u);
+  EXPECT_EQ(names.count("unknown"), 0u);
+  EXPECT_STREQ(describe(SphereError::none), "none");
+  EXPECT_STREQ(describe(SphereError::outside_domain), "input magnitude outside [2^-60, 2^60]");
+  EXPECT_STREQ(describe(static_cast<SphereError>(200)), "unknown");
 }
 
 TEST(SphereDomain, TheEndsOfTheDomainAreDecided) {

@@ -161,8 +161,8 @@ TEST(WorldTraversal, StartNearANonRepresentableBoundary) {
 // Origins within a few ulps of a world boundary W(m) = T + s m on one axis, the boundary a
 // random half-integer or integer m: the numerator N = (T - o) + s m of that crossing cancels to
 // a few ulps of o, and its crossing time is tiny. Seeded random maps, directions toward and away
-// from the boundary, both precisions and conventions, against the oracle. (Here T - o is exact,
-// so the low part of the pair sum that mutant 71 drops is zero: that mutant survives these.)
+// from the boundary, both precisions and conventions, against the oracle. (Here T - o is exact;
+// world_numerator_cancellation_test.cpp makes it inexact, with the high parts cancelling.)
 template <class T>
 void check_origins_beside_boundaries(std::uint64_t seed, int rays) {
   std::printf("seed %llu\n", static_cast<unsigned long long>(seed));

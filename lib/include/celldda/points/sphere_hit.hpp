@@ -244,8 +244,8 @@ inline double estimate_entry(const Query& q, double lo, double hi) {
   }
   const double s = std::sqrt(std::max(0.0, b * b - a * c));
   double x = b > 0 ? c / (b + s) : (b - s) / a;  // (b - s)/a without cancellation
+  // x is finite: b + s > 0 when b > 0, and a >= 2^-120 (the domain).
   x = std::min(std::max(x, lo), hi);
-  if (!(x >= lo && x <= hi)) x = lo;  // a NaN estimate (0/0 at a tangent) passes min and max
   using F = exact::FilteredValue;
   const double f = excess(q, F(x)).estimate();
   const double g = slope(q, F(x)).estimate();
@@ -295,22 +295,13 @@ CELLDDA_COLD inline double bisect_entry(const Query& q, double lo, double hi, Sp
   return round_between(q, from_ordered_key(below), counts);
 }
 
-/// RN(r1), given D >= 0 and t0 < r1 <= t1.
-inline double round_entry(const Query& q, SphereCounts* counts) {
-  if (counts) ++counts->roundings;
-  const double t0 = q.ray.t0, t1 = q.ray.t1;
-  // The candidates' side of 0, so that every candidate and midpoint has |x| >= root_floor.
-  bool positive = t0 >= 0;
-  if (!positive && t1 >= 0) {
-    const int zero = side_of_entry(q, 0, 0, counts);
-    if (zero == 0) return 0.0;
-    positive = zero < 0;
-  }
-  const double lo = positive ? std::max(t0, root_floor) : t0;
-  const double hi = positive ? t1 : std::min(t1, -root_floor);
-  double x = estimate_entry(q, lo, hi);
-  // Two moves of one double at most, then bisection. A move never leaves [lo, hi]: r1 lies
-  // in it, so its midpoints beyond lo and hi are on the known side.
+/// RN(r1) by a search from a start x in [lo, hi], given r1 in [lo, hi] and [lo, hi] on one
+/// side of 0 with |lo|, |hi| >= root_floor: two moves of one double at most, then bisection.
+/// A move never leaves [lo, hi]: r1 lies in it, so its midpoints beyond lo and hi are on the
+/// known side. Every start gives the same answer; a good one (the estimate) saves the
+/// bisection.
+inline double round_entry_from(const Query& q, double lo, double hi, double x,
+                               SphereCounts* counts) {
   for (int move = 0; move < 3; ++move) {
     const double down = exact::next_down(x), up = exact::next_up(x);
     const int below = side_of_entry(q, x, (down - x) / 2, counts);  // sign(mid_below - r1)
@@ -329,6 +320,22 @@ inline double round_entry(const Query& q, SphereCounts* counts) {
     return x;
   }
   return bisect_entry(q, lo, hi, counts);
+}
+
+/// RN(r1), given D >= 0 and t0 < r1 <= t1.
+inline double round_entry(const Query& q, SphereCounts* counts) {
+  if (counts) ++counts->roundings;
+  const double t0 = q.ray.t0, t1 = q.ray.t1;
+  // The candidates' side of 0, so that every candidate and midpoint has |x| >= root_floor.
+  bool positive = t0 >= 0;
+  if (!positive && t1 >= 0) {
+    const int zero = side_of_entry(q, 0, 0, counts);
+    if (zero == 0) return 0.0;
+    positive = zero < 0;
+  }
+  const double lo = positive ? std::max(t0, root_floor) : t0;
+  const double hi = positive ? t1 : std::min(t1, -root_floor);
+  return round_entry_from(q, lo, hi, estimate_entry(q, lo, hi), counts);
 }
 
 /// sign(r1_a - r1_b) exactly, given D_a, D_b >= 0 (one ray, two balls). With X = B_a - B_b,
