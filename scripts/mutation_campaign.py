@@ -52,9 +52,10 @@ class Stage:
 
 
 STAGES = [
-    Stage("unit", ["celldda_test_*", "celldda_world_tests", "celldda_allocation_test"],
+    Stage("unit", ["celldda_test_*", "celldda_world_tests", "celldda_points_tests",
+                   "celldda_allocation_test"],
           ["tests/celldda_test_*", "tests/world/celldda_world_tests",
-           "tests/celldda_allocation_test"]),
+           "tests/points/celldda_points_tests", "tests/celldda_allocation_test"]),
     Stage("peers", ["celldda_peer_tests"], ["tests/peers/celldda_peer_tests"]),
     Stage("tool", ["celldda_tool"], ["tools/celldda"]),
     Stage("gate", ["celldda-gate", "celldda-oracle"],

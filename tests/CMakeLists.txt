@@ -10,6 +10,7 @@ set(celldda_unit_test_files
   error_free_test.cpp
   exact_accumulator_test.cpp
   exact_signs_test.cpp
+  expansion_test.cpp
   fast_mode_subnormal_direction_test.cpp
   fast_worst_cases_test.cpp
   filtered_value_test.cpp

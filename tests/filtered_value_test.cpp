@@ -14,6 +14,7 @@
 #include <limits>
 #include <random>
 
+#include "celldda/exact/error_free.hpp"
 #include "celldda/exact/expansion.hpp"
 #include "celldda/exact/filtered_value.hpp"
 
@@ -58,6 +59,40 @@ TEST(FilteredValue, DecidedSignsAreExact) {
     undecided += filtered == FilteredValue::undecided;
   }
   // Both outcomes occur: large deltas are decided, small ones and zero are not.
+  EXPECT_GT(decided_nonzero, 1000);
+  EXPECT_GT(undecided, 1000);
+}
+
+// Products of exact pairs (err 0, nonzero low parts), minus the exact product's eight parts
+// (two_product of each pair of parts), plus delta: the product's own roundings are then the
+// only error the bound must hold.
+TEST(FilteredValue, ProductsOfExactPairsBoundTheirOwnRoundings) {
+  const std::uint64_t seed = 20261220;
+  std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> unit(1, 2);
+  std::uniform_int_distribution<int> delta_exponent(-160, -40);
+  int decided_nonzero = 0, undecided = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const double a_hi = unit(random), b_hi = unit(random);
+    const double a_lo = unit(random) * 0x1p-60, b_lo = -unit(random) * 0x1p-58;
+    const double delta = i % 3 == 0 ? 0.0 : std::ldexp(i % 2 ? 1.0 : -1.0, delta_exponent(random));
+    FilteredValue filtered = FilteredValue(a_hi, a_lo) * FilteredValue(b_hi, b_lo) + FilteredValue(delta);
+    Expansion exact = Expansion(a_hi, a_lo) * Expansion(b_hi, b_lo) + Expansion(delta);
+    for (const double x : {a_hi, a_lo})
+      for (const double y : {b_hi, b_lo}) {
+        const TwoTerm p = two_product(x, y);
+        filtered = filtered - FilteredValue(p.hi) - FilteredValue(p.lo);
+        exact = exact - Expansion(p.hi) - Expansion(p.lo);
+      }
+    ASSERT_EQ(exact.sign(), sign_of(delta));
+    const int sign = filtered.sign();
+    ASSERT_TRUE(sign == sign_of(delta) || sign == FilteredValue::undecided)
+        << std::hexfloat << a_hi << " + " << a_lo << " times " << b_hi << " + " << b_lo
+        << ", delta " << delta << ": filter " << sign;
+    decided_nonzero += sign == sign_of(delta) && delta != 0;
+    undecided += sign == FilteredValue::undecided;
+  }
   EXPECT_GT(decided_nonzero, 1000);
   EXPECT_GT(undecided, 1000);
 }
