@@ -3,13 +3,16 @@
 //
 // What it trades, and by how much:
 //  - times: t = fl(fl(B - o) * fl(1 / d)), three roundings in double (relative error below
-//    3.01 * 2^-53, so at most 2 ulps in double and, after the final rounding, at most 1 ulp in
-//    float), clamped into [t0, t1]. The error does not grow with the number of steps: no
-//    accumulation of tMax += tDelta.
-//  - order: crossings of different axes closer in time than those errors may come out in the
-//    wrong order, listing a neighbour cell the exact list does not have (or missing one);
-//    exact ties on rounded times that differ lose their zero-length entry or diagonal jump,
-//    and near-ties whose rounded times coincide gain one.
+//    3.01 * 2^-53, so at most 2 ulps in double), clamped into [t0, t1]. The error does not
+//    grow with the number of steps: no accumulation of tMax += tDelta.
+//  - order: crossings are ordered by those double times, in float too (each is rounded to
+//    float only when reported: at most 1 ulp off the correctly rounded time, and monotone, so
+//    the list stays ordered and contiguous). Crossings of different axes closer in time than
+//    the double errors may come out in the wrong order, listing a neighbour cell the exact
+//    list does not have (or missing one); exact ties whose double times differ lose their
+//    zero-length entry or diagonal jump, and near-ties whose double times coincide gain one.
+//    Float's own rounding turns no near-tie into a tie: crossings whose double times differ
+//    but round to the same float list the cell between them with zero length.
 //  - never: a wrong start or end cell, a wrong number of steps per axis, a hang.
 #pragma once
 
@@ -33,9 +36,9 @@ class FastCrossings {
     }
   }
 
-  /// A crossing is its approximate time alone.
+  /// A crossing is its approximate time alone, in double whatever T is.
   struct Crossing {
-    T time;
+    double time;
   };
 
   Crossing crossing(int a, double boundary) const {
@@ -43,18 +46,18 @@ class FastCrossings {
     // 1 / d overflows for |d| < 2^-1024 (then divide); 0 * inf never arises: an axis with
     // d == 0 has no crossings and is never asked.
     const double t = std::isfinite(inverse_[a]) ? distance * inverse_[a] : distance / direction_[a];
-    return {std::clamp(static_cast<T>(t), t0_, t1_)};
+    return {std::clamp(t, t0_, t1_)};
   }
 
-  /// Equal rounded times are taken as a tie.
+  /// Equal double times are taken as a tie.
   int compare(int, const Crossing&, int, const Crossing&) const { return 0; }
 
  private:
   std::array<double, 3> origin_{};
   std::array<double, 3> direction_{};
   std::array<double, 3> inverse_{};
-  T t0_;
-  T t1_;
+  double t0_;  // the ray's t0 and t1, widened exactly
+  double t1_;
 };
 
 /// The fast traversal iterator, set up like ExactDDA.

@@ -35,11 +35,12 @@ namespace celldda {
 
 /// Iterates the run-length list of a valid ray at one level; `next` yields entries in order.
 ///
-/// Crossings is a policy with a type `Crossing` that has a member `T time` (the crossing's
-/// time rounded to T; rounding must be monotone), a function `Crossing crossing(int axis,
+/// Crossings is a policy with a type `Crossing` that has a member `time` (the crossing's time
+/// rounded to T, or to a wider type whose rounding to T is then monotone: the list is ordered
+/// by these times and reports them rounded to T), a function `Crossing crossing(int axis,
 /// double boundary)`, and `int compare(int a, const Crossing&, int b, const Crossing&)`, the
-/// sign of the difference of the two crossings' times, asked only when their rounded times
-/// are equal.
+/// sign of the difference of the two crossings' times, asked only when their `time`s are
+/// equal.
 template <class T, class Crossings>
 class RunLengthDDA {
  public:
@@ -87,11 +88,11 @@ class RunLengthDDA {
     // One axis strictly first: the common step. Branches on which axis (predicted, so the
     // next step's work starts before this one's comparisons resolve) and constant indices
     // (so each axis's state can stay in registers).
-    const T n0 = axis_[0].next.time, n1 = axis_[1].next.time, n2 = axis_[2].next.time;
+    const Time n0 = axis_[0].next.time, n1 = axis_[1].next.time, n2 = axis_[2].next.time;
     if (n0 < n1 && n0 < n2) return step_alone<0>(entry, n0);
     if (n1 < n0 && n1 < n2) return step_alone<1>(entry, n1);
     if (n2 < n0 && n2 < n1) return step_alone<2>(entry, n2);
-    const T t = std::min(std::min(n0, n1), n2);
+    const Time t = std::min(std::min(n0, n1), n2);
     if (t == never) {
       entry = {coordinates(current_), enter_, t1_};
       finished_ = true;
@@ -99,8 +100,8 @@ class RunLengthDDA {
     }
     const unsigned at_t = (axis_[0].next.time == t) | (axis_[1].next.time == t) << 1 |
                           (axis_[2].next.time == t) << 2;
-    entry = {coordinates(current_), enter_, t};
-    enter_ = t;
+    entry = {coordinates(current_), enter_, static_cast<T>(t)};
+    enter_ = static_cast<T>(t);
     // Rounded times tie: decide which crossings are truly first, then step them together.
     const unsigned crossing = earliest(at_t);
     const unsigned plus = crossing & positive_axes_;
@@ -108,7 +109,7 @@ class RunLengthDDA {
       std::array<std::int64_t, 3> half_stepped = current_;
       for (int a = 0; a < 3; ++a)
         if (plus >> a & 1u) half_stepped[a] += axis_[a].index_step;
-      pending_ = {coordinates(half_stepped), t, t};
+      pending_ = {coordinates(half_stepped), enter_, enter_};
       has_pending_ = true;
     }
     for (int a = 0; a < 3; ++a)
@@ -121,7 +122,8 @@ class RunLengthDDA {
 
  private:
   using Crossing = typename Crossings::Crossing;
-  static constexpr T never = std::numeric_limits<T>::infinity();
+  using Time = decltype(Crossing::time);  // T, or wider (fast mode in float orders by double)
+  static constexpr Time never = std::numeric_limits<Time>::infinity();
 
   struct Axis {
     Crossing next{never};            // the next crossing; time `never` when none is left
@@ -151,9 +153,9 @@ class RunLengthDDA {
   }
 
   template <int a>
-  CELLDDA_HOT_INLINE bool step_alone(Entry<T>& entry, T t) {
-    entry = {coordinates(current_), enter_, t};
-    enter_ = t;
+  CELLDDA_HOT_INLINE bool step_alone(Entry<T>& entry, Time t) {
+    entry = {coordinates(current_), enter_, static_cast<T>(t)};
+    enter_ = static_cast<T>(t);
     advance(a);
     return true;
   }
