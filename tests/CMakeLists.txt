@@ -11,6 +11,7 @@ set(celldda_unit_test_files
   exact_accumulator_test.cpp
   exact_signs_test.cpp
   expansion_test.cpp
+  fast_mode_float_order_test.cpp
   fast_mode_subnormal_direction_test.cpp
   fast_worst_cases_test.cpp
   filtered_value_test.cpp
