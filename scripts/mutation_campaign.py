@@ -469,12 +469,10 @@ def main():
             log("[%d/%d] %s: %s in %.0f s %s" % (i, len(mutants), mutant.name, mutant.outcome,
                                                mutant.seconds,
                                                ", ".join(mutant.killers) or mutant.detail))
-        status = campaign.report(mutants, time.monotonic() - started)
-        if args.record_killers:
-            for mutant in mutants:
-                if mutant.outcome == "killed" and mutant.killers != mutant.killed_by:
-                    record_killers(mutant)
-        return status
+            # At once, so that a run cut short keeps what it learned.
+            if args.record_killers and mutant.outcome == "killed" and mutant.killers != mutant.killed_by:
+                record_killers(mutant)
+        return campaign.report(mutants, time.monotonic() - started)
     except CampaignError as error:
         print("scripts/mutants: %s" % error, file=sys.stderr)
         return 2

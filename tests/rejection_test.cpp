@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "support/trace_list.hpp"
@@ -126,6 +127,22 @@ TYPED_TEST(Rejection, LevelAboveMax) {
   using T = TypeParam;
   expect_rejected(make<T>(0, 0, 0, 1, 0, 0, 0, 1), Grid{Convention::cell, max_level + 1},
                   RayError::level_out_of_range);
+}
+
+// Level max_level itself is walked: voxels -2 to 2 lie in the level-31 blocks -2^31 and 0,
+// whose shared boundary (cell convention) is -1/2, met at t = 3/2.
+TYPED_TEST(Rejection, LevelAtMaxIsWalked) {
+  using T = TypeParam;
+  const Ray<T> ray = make<T>(-2, 0, 0, 1, 0, 0, 0, 4);
+  const Grid grid{Convention::cell, max_level};
+  for (Mode mode : {Mode::exact, Mode::seed, Mode::fast}) {
+    const auto list = testing::trace_list(ray, grid, mode);
+    ASSERT_EQ(list.result.error, RayError::none) << describe(list.result.error);
+    ASSERT_EQ(list.entries.size(), 2u);
+    EXPECT_EQ(list.entries[0].ijk, (Index3{std::numeric_limits<std::int32_t>::min(), 0, 0}));
+    EXPECT_EQ(list.entries[1].ijk, (Index3{0, 0, 0}));
+    EXPECT_EQ(list.entries[0].t_exit, T(1.5));
+  }
 }
 
 TYPED_TEST(Rejection, CapCutsAndReports) {
