@@ -19,7 +19,13 @@ TEST(EnumNames, EveryRejectionReasonHasItsOwnName) {
   for (RayError reason : reasons) names.insert(describe(reason));
   EXPECT_EQ(names.size(), std::size(reasons));
   EXPECT_EQ(names.count("unknown"), 0u);
+  // Each reason's words name its own cause (the tool and the text format print them).
+  EXPECT_STREQ(describe(RayError::none), "none");
+  EXPECT_STREQ(describe(RayError::non_finite), "non-finite input");
+  EXPECT_STREQ(describe(RayError::zero_direction), "zero direction");
+  EXPECT_STREQ(describe(RayError::reversed_range), "t0 greater than t1");
   EXPECT_STREQ(describe(RayError::index_out_of_range), "index outside the 32-bit range");
+  EXPECT_STREQ(describe(RayError::level_out_of_range), "block level above 31");
   EXPECT_STREQ(describe(static_cast<RayError>(200)), "unknown");
 }
 
