@@ -225,10 +225,12 @@ class Campaign:
                 fcntl.flock(lock, fcntl.LOCK_UN)
 
     def binaries_of(self, tokens):
-        """The files of this build folder a test's command runs: the command itself, or a
-        -DTOOL=<path> of a cmake -P check."""
+        """The files of this build folder that a test's command runs and the build makes: the
+        command itself, or a -DTOOL=<path> of a cmake -P check. Paths that are not build
+        targets (an output folder, a scene folder) are left out: building them would fail."""
         paths = [t.split("=", 1)[1] if t.startswith("-D") and "=" in t else t for t in tokens]
-        return [p for p in paths if p.startswith(self.build + os.sep)]
+        return [p for p in paths if p.startswith(self.build + os.sep) and
+                os.path.relpath(p, self.build) in self.targets]
 
     def list_tests(self):
         """Assigns every selected default test to its stage, by the binaries its command runs."""
