@@ -225,10 +225,12 @@ class Campaign:
                 fcntl.flock(lock, fcntl.LOCK_UN)
 
     def binaries_of(self, tokens):
-        """The files of this build folder a test's command runs: the command itself, or a
-        -DTOOL=<path> of a cmake -P check."""
+        """The files of this build folder that a test's command runs and the build makes: the
+        command itself, or a -DTOOL=<path> of a cmake -P check. Paths that are not build
+        targets (an output folder, a scene folder) are left out: building them would fail."""
         paths = [t.split("=", 1)[1] if t.startswith("-D") and "=" in t else t for t in tokens]
-        return [p for p in paths if p.startswith(self.build + os.sep)]
+        return [p for p in paths if p.startswith(self.build + os.sep) and
+                os.path.relpath(p, self.build) in self.targets]
 
     def list_tests(self):
         """Assigns every selected default test to its stage, by the binaries its command runs."""
@@ -469,12 +471,10 @@ def main():
             log("[%d/%d] %s: %s in %.0f s %s" % (i, len(mutants), mutant.name, mutant.outcome,
                                                mutant.seconds,
                                                ", ".join(mutant.killers) or mutant.detail))
-        status = campaign.report(mutants, time.monotonic() - started)
-        if args.record_killers:
-            for mutant in mutants:
-                if mutant.outcome == "killed" and mutant.killers != mutant.killed_by:
-                    record_killers(mutant)
-        return status
+            # At once, so that a run cut short keeps what it learned.
+            if args.record_killers and mutant.outcome == "killed" and mutant.killers != mutant.killed_by:
+                record_killers(mutant)
+        return campaign.report(mutants, time.monotonic() - started)
     except CampaignError as error:
         print("scripts/mutants: %s" % error, file=sys.stderr)
         return 2
