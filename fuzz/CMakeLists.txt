@@ -50,6 +50,12 @@ celldda_fuzz_target(fuzz_trace_robust LINK celldda_oracle)
 # The tree target's tree and brute force are the tests' own (tests/support/set_tree*.hpp).
 celldda_fuzz_target(fuzz_tree_vs_oracle LINK celldda_oracle)
 target_include_directories(fuzz_tree_vs_oracle PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+# The points target's set-held scene is the tests' own (tests/support/set_point_scene.hpp); its
+# reference is oracle/points.
+if(TARGET celldda_oracle_points)
+  celldda_fuzz_target(fuzz_points_vs_bruteforce LINK celldda_oracle_points celldda_oracle)
+  target_include_directories(fuzz_points_vs_bruteforce PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+endif()
 # The text target also reads the hard cases and the contract's inputs and outputs as text.
 celldda_fuzz_target(fuzz_trace_text LINK celldda::celldda
   INPUTS ${PROJECT_SOURCE_DIR}/oracle/cases ${PROJECT_SOURCE_DIR}/tests/data/contract)

@@ -4,7 +4,8 @@
 The binary targets get the contract's example rays (tests/data/contract/rays.txt) and the
 oracle's hard cases (oracle/cases/*.txt) in the layout of ray_decoder.hpp, plus invalid rays
 for fuzz_trace_robust; fuzz_tree_vs_oracle gets small trees and rays in the layout of
-tree_decoder.hpp; fuzz_trace_text gets text: ray lines in every syntax and garbage.
+tree_decoder.hpp; fuzz_points_vs_bruteforce gets point sets on cell boundaries and rays in the
+layout of points_decoder.hpp; fuzz_trace_text gets text: ray lines in every syntax and garbage.
 Run it again after changing the layout; run_campaign.sh --merge adds the fuzzers' findings.
     fuzz/make_seed_corpus.py
 """
@@ -143,6 +144,71 @@ def tree_corpus():
               tree_case_bytes(1, 0, "cell", precision, invalid))
 
 
+def points_case_bytes(map_byte, radius_byte, points, rays, radii=None):
+    """A point set in points_decoder.hpp's layout: `points` as three (kind, data...) index
+    coordinates each, one radius choice for all (or `radii`, one choice each), and `rays` as
+    (origin, direction, t0, t1): origin and direction either ("near", point, (q, q, q)) or
+    three doubles, t0 None for 0, t1 None for 64."""
+    count_byte = (len(points) - 1) | (0x80 if radii is not None else 0)
+    out = bytes([map_byte, count_byte, radius_byte])
+    for n, point in enumerate(points):
+        for coordinate in point:
+            out += bytes([coordinate[0]]) + struct.pack("<b", coordinate[1]) + bytes(coordinate[2:])
+        if radii is not None:
+            out += bytes([radii[n]])
+    out += bytes([len(rays) - 1])
+    for origin, direction, t0, t1 in rays:
+        kind = (origin[0] == "near") | (direction[0] == "near") << 1 | (t0 is None) << 2 | (t1 is None) << 3
+        out += bytes([kind])
+        for part in (origin, direction):
+            if part[0] == "near":
+                out += bytes([part[1]]) + struct.pack("<3b", *part[2])
+            else:
+                out += b"".join(value_bytes(x, "double") for x in part)
+        out += b"".join(value_bytes(t, "double") for t in (t0, t1) if t is not None)
+    return out
+
+
+def points_corpus():
+    """Points on cell boundaries (odd halves), just beside them, on leaf boundaries (7.5,
+    -8.5) and inside cells, for every map; uniform and per-point radii; rays aimed from near
+    one point to near another, along an axis, through a boundary plane; and invalid rays."""
+    on = lambda m: (0, m)              # u = m / 2
+    moved = lambda m, s: (1, m, s)     # (s % 9) - 4 doubles away
+    beside = lambda m, s: (2, m, s)    # +- 2^-(20 + s % 30)
+    inside = lambda m, f: (3, m, f)    # + f / 256
+    points = [
+        (on(1), on(0), on(0)),
+        (moved(1, 3), on(1), on(-1)),
+        (beside(-1, 0x80 | 20), on(2), on(1)),
+        (on(15), on(15), on(-17)),
+        (inside(4, 128), inside(-3, 200), on(0)),
+        (on(3), beside(3, 5), moved(-3, 8)),
+        (on(1), on(0), on(0)),  # the same ball as point 0: a tie
+        (inside(-8, 1), on(7), on(-9)),
+    ]
+    rays = [
+        (("near", 0, (-80, 3, 0)), ("near", 3, (0, 0, 0)), None, None),
+        ((-20.0, 0.0, 0.0), (1.0, 0.0, 0.0), None, None),
+        (("near", 1, (0, 0, 0)), (0.0, 0.0, 1.0), -3.0, None),
+        (("near", 4, (40, -40, 40)), ("near", 7, (0, 0, 0)), 0.5, 2.0),
+    ]
+    for map_byte in range(20):
+        write("fuzz_points_vs_bruteforce", f"boundaries-map{map_byte}",
+              points_case_bytes(map_byte, 3 + map_byte % 5, points, rays))
+    write("fuzz_points_vs_bruteforce", "per-point-radii",
+          points_case_bytes(2, 0, points, rays, radii=[0, 1, 2, 3, 4, 5, 6, 7]))
+    nan = float("nan")
+    invalid = [
+        ((nan, 0.0, 0.0), (1.0, 0.0, 0.0), None, None),
+        ((0.0, 0.0, 0.0), (0.0, -0.0, 0.0), None, None),
+        ((0.0, 0.0, 0.0), (1.0, 1.0, 1.0), 2.0, 1.0),
+        ((0.0, 0.0, 0.0), (1.0, 1.0, 1.0), None, float("inf")),
+        ((2.0 ** -70, 0.0, 0.0), (1.0, 0.0, 0.0), None, None),
+    ]
+    write("fuzz_points_vs_bruteforce", "invalid-rays", points_case_bytes(0, 3, points[:3], invalid))
+
+
 def text_corpus():
     lines = {
         "contract-rays": (ROOT / "tests" / "data" / "contract" / "rays.txt").read_text(),
@@ -174,4 +240,5 @@ def text_corpus():
 if __name__ == "__main__":
     binary_corpora()
     tree_corpus()
+    points_corpus()
     text_corpus()

@@ -25,6 +25,7 @@ add_executable(celldda_props
   precision_agreement_prop.cpp
   product_range_ties_prop.cpp
   range_ends_prop.cpp
+  point_hits_prop.cpp
   sphere_vs_reference_prop.cpp
   translation_prop.cpp
   tree_vs_oracle_prop.cpp

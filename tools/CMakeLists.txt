@@ -16,10 +16,15 @@ if(PNG_FOUND)
   target_link_libraries(celldda_tool PRIVATE PNG::PNG)
   target_compile_definitions(celldda_tool PRIVATE CELLDDA_HAVE_PNG)
 endif()
-# The test scenes, `celldda scene` and `celldda trace --grid`, when OpenVDB and NanoVDB are found.
+# The test scenes, `celldda scene`, `celldda trace --grid` and `celldda hit`, when OpenVDB and
+# NanoVDB are found.
 add_subdirectory(scenes)
 if(TARGET celldda_scenes)
-  target_sources(celldda_tool PRIVATE scene_command.cpp grid_trace_command.cpp grid_file.cpp)
+  target_sources(celldda_tool PRIVATE scene_command.cpp grid_trace_command.cpp grid_file.cpp
+    hit_command.cpp point_file.cpp)
   target_link_libraries(celldda_tool PRIVATE celldda_scenes)
   target_compile_definitions(celldda_tool PRIVATE CELLDDA_HAVE_GRIDS)
+  if(PNG_FOUND)
+    target_sources(celldda_tool PRIVATE render_points_command.cpp)
+  endif()
 endif()

@@ -1,4 +1,4 @@
-// celldda: the command-line tool. Subcommands: trace, scene, render --slice.
+// celldda: the command-line tool. Subcommands: trace, hit, scene, render (points, or --slice).
 #include <cstdio>
 #include <cstring>
 
@@ -6,7 +6,11 @@
 #ifdef CELLDDA_HAVE_PNG
 #include "render_slice_command.hpp"
 #endif
+#if defined(CELLDDA_HAVE_PNG) && defined(CELLDDA_HAVE_GRIDS)
+#include "render_points_command.hpp"
+#endif
 #ifdef CELLDDA_HAVE_GRIDS
+#include "hit_command.hpp"
 #include "scene_command.hpp"
 #endif
 #ifdef CELLDDA_HAVE_PEERS
@@ -24,8 +28,12 @@ const char* const usage =
     "  trace    trace rays given as text and print their cell lists (contract section 5);\n"
     "           'celldda trace --help' lists its options (--grid FILE: tree queries on\n"
     "           an OpenVDB or NanoVDB grid)\n"
+    "  hit      intersect rays with points (balls), exactly: first, all or any hit;\n"
+    "           'celldda hit --help' lists its options\n"
     "  scene    write a deterministic test scene (.vdb, .nvdb);\n"
     "           'celldda scene --help' lists the kinds and options\n"
+    "  render   draw a point scene as a node DDA, the seed's recipe in float and celldda see\n"
+    "           it (PNG); 'celldda render --help' lists its options\n"
     "  render   --slice: draw one plane of index space, a ray, and the cells celldda, a\n"
     "           node DDA and the seed's +1/2 recipe visit (PNG); 'celldda render --slice\n"
     "           --help' lists its options\n"
@@ -56,6 +64,14 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (std::strcmp(command, "trace") == 0) return celldda::tool::run_trace(argc - 2, argv + 2);
+  if (std::strcmp(command, "hit") == 0) {
+#ifdef CELLDDA_HAVE_GRIDS
+    return celldda::tool::run_hit(argc - 2, argv + 2);
+#else
+    std::fputs("celldda hit: needs a build with OpenVDB; this one has none\n", stderr);
+    return 2;
+#endif
+  }
   if (std::strcmp(command, "scene") == 0) {
 #ifdef CELLDDA_HAVE_GRIDS
     return celldda::tool::run_scene(argc - 2, argv + 2);
@@ -67,8 +83,12 @@ int main(int argc, char** argv) {
   if (std::strcmp(command, "render") == 0) {
 #ifdef CELLDDA_HAVE_PNG
     if (celldda::tool::asks_for_slice(argc - 2, argv + 2)) return celldda::tool::run_render_slice(argc - 2, argv + 2);
-    std::fputs("celldda render: this build draws only --slice (one plane of index space);\n"
-               "see 'celldda render --slice --help'\n", stderr);
+#ifdef CELLDDA_HAVE_GRIDS
+    return celldda::tool::run_render_points(argc - 2, argv + 2);
+#else
+    std::fputs("celldda render: this build (without OpenVDB) draws only --slice (one plane of index\n"
+               "space); see 'celldda render --slice --help'\n", stderr);
+#endif
 #else
     std::fputs("celldda render: needs a build with libpng; this one has none\n", stderr);
 #endif

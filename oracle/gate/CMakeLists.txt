@@ -11,6 +11,7 @@ add_executable(celldda-gate
   gate_main.cpp
   shrink.cpp
   tally.cpp
+  points_stage_summary.cpp
   tree_stage_summary.cpp)
 target_link_libraries(celldda-gate PRIVATE celldda_oracle celldda_project_options)
 # tests/ for the hard-ray constructions the corpus shares with the properties.
@@ -19,11 +20,13 @@ target_include_directories(celldda-gate PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 if(TARGET celldda_peers)
   target_link_libraries(celldda-gate PRIVATE celldda_peers)
 endif()
-# The tree stage (tree_stage*.cpp, the only files with OpenVDB): the built-in scenes' tree queries
-# against the oracle's brute force, when the scenes, the adapters and the tree reference are built.
-if(TARGET celldda_scenes AND TARGET celldda_oracle_trees)
-  target_sources(celldda-gate PRIVATE tree_stage.cpp tree_stage_float.cpp tree_stage_points.cpp)
-  target_link_libraries(celldda-gate PRIVATE celldda_scenes celldda_oracle_trees)
+# The tree and points stages (tree_stage*.cpp, points_stage.cpp, the only files with OpenVDB): the
+# built-in scenes' tree and point queries against the oracle's brute forces, when the scenes, the
+# adapters and the references are built.
+if(TARGET celldda_scenes AND TARGET celldda_oracle_trees AND TARGET celldda_oracle_points)
+  target_sources(celldda-gate PRIVATE tree_stage.cpp tree_stage_float.cpp tree_stage_points.cpp
+    points_stage.cpp)
+  target_link_libraries(celldda-gate PRIVATE celldda_scenes celldda_oracle_trees celldda_oracle_points)
   target_compile_definitions(celldda-gate PRIVATE CELLDDA_HAVE_TREE_STAGE)
 else()
   message(STATUS "celldda: no OpenVDB or NanoVDB: celldda-gate's tree stage is not built (it says so when run)")

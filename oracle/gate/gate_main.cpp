@@ -33,6 +33,7 @@
 #include "gate_corpus.hpp"
 #include "shrink.hpp"
 #include "tally.hpp"
+#include "points_stage.hpp"
 #include "tree_stage.hpp"
 
 #ifdef CELLDDA_HAVE_PEERS
@@ -101,6 +102,10 @@ const char* const usage =
     "  --tree-corrupt QUERY  testing the gate: the library's first item of QUERY (active,\n"
     "                  active-whole, first, spans, nodes, zero-crossing) is nudged by one\n"
     "                  ulp before the comparison, which must then fail\n"
+    "  --point-rays N  the points stage: first, all and any hit on the point-clusters\n"
+    "                  scene's PointIndexGrid (three radius sets), N seeded world rays a set,\n"
+    "                  compared with a brute force over every point; any difference fails\n"
+    "                  the gate (default 5000; 0: off)\n"
     "  --out DIR       where the summaries and the candidates' standard error go\n"
     "                  (default gate)\n"
     "  --quiet         no progress bar\n"
@@ -124,6 +129,7 @@ struct Options {
   std::string out = "gate";
   std::vector<std::string> cases;
   TreeStageOptions tree;  // its seed and threads are the run's
+  PointsStageOptions points;  // its seed is the run's
   bool quiet = false;
   bool has_outside() const {
     for (const Candidate& c : candidates)
@@ -209,6 +215,7 @@ int parse(int argc, char** argv, Options& o) {
     else if (arg == "--cases") o.cases.push_back(value);
     else if (arg == "--tree-rays" && numeric) o.tree.rays = static_cast<std::uint64_t>(number);
     else if (arg == "--tree-kinds") o.tree.kinds = split(value);
+    else if (arg == "--point-rays" && numeric) o.points.rays = static_cast<std::uint64_t>(number);
     else if (arg == "--tree-corrupt") {
       const auto& queries = tree_stage_queries();
       if (std::find(queries.begin(), queries.end(), value) == queries.end())
@@ -498,11 +505,20 @@ int run(const Options& o) {
   const bool tree_ran = tree.rays > 0;
   const TreeStageResult tree_result = tree_ran ? run_tree_stage(tree) : TreeStageResult{};
   if (tree_ran) std::printf("\n%s", tree_stage_text(tree_result, tree).c_str());
+  // The points stage, after the tree stage.
+  PointsStageOptions points = o.points;
+  points.seed = o.seed;
+  const bool points_ran = points.rays > 0;
+  const PointsStageResult points_result = points_ran ? run_points_stage(points) : PointsStageResult{};
+  if (points_ran) std::printf("\n%s", points_stage_text(points_result).c_str());
   const std::string md = o.out + "/gate-summary.md", json = o.out + "/gate-summary.json";
   const std::string tree_md = tree_ran ? tree_stage_markdown(tree_result, tree) : "";
-  const std::string tree_json = tree_ran ? "\"tree_stage\": " + tree_stage_json(tree_result, tree) : "";
-  if (!write_file(md, format_markdown(total, names, outside, "celldda differential gate") + tree_md) ||
-      !write_file(json, format_json(total, names, o.seed, seconds, tree_json)))
+  const std::string points_md = points_ran ? points_stage_markdown(points_result) : "";
+  std::string extra_json = tree_ran ? "\"tree_stage\": " + tree_stage_json(tree_result, tree) : "";
+  if (points_ran)
+    extra_json += (extra_json.empty() ? "" : ", ") + std::string("\"points_stage\": ") + points_stage_json(points_result);
+  if (!write_file(md, format_markdown(total, names, outside, "celldda differential gate") + tree_md + points_md) ||
+      !write_file(json, format_json(total, names, o.seed, seconds, extra_json)))
     std::fprintf(stderr, "celldda-gate: cannot write %s or %s\n", md.c_str(), json.c_str());
   else
     std::printf("\nwrote %s and %s\n", md.c_str(), json.c_str());
@@ -549,6 +565,7 @@ int run(const Options& o) {
   }
   // A stage built without OpenVDB is skipped (said above), neither passed nor failed.
   if (tree_ran && tree_result.built && !tree_result.passed()) status = 1;
+  if (points_ran && points_result.built && !points_result.passed()) status = 1;
   return status;
 }
 

@@ -9,7 +9,7 @@ set(tool_fields "$<TARGET_FILE:celldda_tool> trace --convention {convention} --p
 set(out ${CMAKE_CURRENT_BINARY_DIR})
 # 200 rays, 2 threads, one batch a grid; the candidates' cap is small so that the Python
 # ones stay quick on the long rays.
-set(gate $<TARGET_FILE:celldda-gate> --rays 200 --tree-rays 0 --threads 2 --batch 100 --max-cells 2000 --quiet --modes exact)
+set(gate $<TARGET_FILE:celldda-gate> --rays 200 --tree-rays 0 --point-rays 0 --threads 2 --batch 100 --max-cells 2000 --quiet --modes exact)
 
 add_test(NAME gate.candidate.celldda_trace_passes
   COMMAND ${check} ${out}/tool tool exit=0 identical=rays output~PASS:\ tool
@@ -21,7 +21,7 @@ add_test(NAME gate.candidate.naive_example_caught
        --require naive --shrink 1 --shrink-evaluations 12 --junit ${out}/naive/junit.xml --save-failures ${out}/naive/cases)
 add_test(NAME gate.candidate.saved_failures_replay
   COMMAND ${check} ${out}/naive-replay exact exit=0 cases=${out}/naive/cases
-    -- $<TARGET_FILE:celldda-gate> --rays 0 --tree-rays 0 --cases ${out}/naive/cases --modes exact --quiet)
+    -- $<TARGET_FILE:celldda-gate> --rays 0 --tree-rays 0 --point-rays 0 --cases ${out}/naive/cases --modes exact --quiet)
 set_tests_properties(gate.candidate.naive_example_caught PROPERTIES FIXTURES_SETUP naive_cases)
 set_tests_properties(gate.candidate.saved_failures_replay PROPERTIES FIXTURES_REQUIRED naive_cases)
 
@@ -55,7 +55,7 @@ broken_candidate(too-few 60 20 unanswered>0 identical+unanswered=rays crashes=0)
 # stage is (OpenVDB and NanoVDB found).
 if(TARGET celldda_scenes AND TARGET celldda_oracle_trees)
   set(tree_check ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_tree_stage.py)
-  set(tree_gate $<TARGET_FILE:celldda-gate> --rays 0 --threads 2 --quiet)
+  set(tree_gate $<TARGET_FILE:celldda-gate> --rays 0 --point-rays 0 --threads 2 --quiet)
   add_test(NAME gate.tree.scenes_agree
     COMMAND ${tree_check} ${out}/tree exit=0 status=passed rays>0 differences=0 world:nonempty>0
       float:nonempty>0 node:nonempty>0 active-whole:nonempty>0 zero-crossing:nonempty>0 nodes:nonempty>0
@@ -71,4 +71,11 @@ if(TARGET celldda_scenes AND TARGET celldda_oracle_trees)
         "output~FAIL tree ${kind}/" "output~  ray: " -- ${tree_gate} --tree-rays 12 --tree-kinds ${kind}
         --tree-corrupt ${query})
   endforeach()
+
+  # The points stage, short: three radius sets on the point-clusters scene, a few rays each.
+  add_test(NAME gate.points.scene_agrees
+    COMMAND $<TARGET_FILE:celldda-gate> --rays 0 --tree-rays 0 --point-rays 40 --threads 2 --quiet
+      --out ${out}/points)
+  set_tests_properties(gate.points.scene_agrees PROPERTIES
+    PASS_REGULAR_EXPRESSION "points stage: PASS" FAIL_REGULAR_EXPRESSION "FAIL|SKIPPED|differences: [1-9]")
 endif()

@@ -156,6 +156,43 @@ if(TARGET celldda_scenes AND TARGET celldda_oracle_trees)
     MATCH "--grid FILE.*--active.*--first.*--spans.*--nodes.*--zero-crossing.*--world")
 endif()
 
+# `celldda hit --points` (built with OpenVDB): each query on a hand-checked point set (times
+# dyadic or derived in the comments of hit/expected-all.txt), and every refusal.
+if(TARGET celldda_scenes)
+  set(hit ${here}/hit)
+  set(hit_points --points ${hit}/points.txt --radius 0.5)
+  tool_test(hit.first 1 ARGS hit ${hit_points} ${hit}/rays.txt EXPECTED ${hit}/expected-first.txt)
+  tool_test(hit.all 1 ARGS hit ${hit_points} --all ${hit}/rays.txt EXPECTED ${hit}/expected-all.txt)
+  tool_test(hit.all_from_stdin 1 ARGS hit ${hit_points} --all INPUT ${hit}/rays.txt
+    EXPECTED ${hit}/expected-all.txt)
+  # --any answers one of ray 0's five hits (which one is the walk's choice); the other rays
+  # have one hit or none.
+  tool_test(hit.any 1 ARGS hit ${hit_points} --any ${hit}/rays.txt
+    MATCH "^hit 0 [0-4] 0x[0-9a-f.p+]+\nhit 1 5 0x0p\\+0\nhit 2 0 0x0p\\+0\nmiss 3\nerror 4 non-finite input\nmiss 5\n$")
+  tool_test(hit.voxel_size 1 ARGS hit ${hit_points} --voxel-size 0.1 ${hit}/rays.txt
+    EXPECTED ${hit}/expected-first.txt)
+  set(hit_refusals
+    "no_points|--points takes a file name|hit"
+    "missing_points|cannot open no-such-points\\.txt|hit^--points^no-such-points.txt^--radius^1"
+    "no_radius|points\\.txt line 4: no radius, and no --radius given|hit^--points^${hit}/points.txt"
+    "bad_point_line|rays\\.txt line 3: expected 'x y z \\[radius\\]'|hit^--points^${hit}/rays.txt^--radius^1"
+    "negative_radius|--radius takes a finite number >= 0, not -1|hit^--points^${hit}/points.txt^--radius^-1"
+    "bad_voxel_size|--voxel-size takes a finite number > 0, not 0|hit^--points^${hit}/points.txt^--radius^1^--voxel-size^0"
+    "huge_radius|a radius spans more than 4096 voxels|hit^--points^${hit}/points.txt^--radius^5000"
+    "two_queries|give one of --all, --any|hit^${hit}/rays.txt^--points^${hit}/points.txt^--radius^1^--all^--any"
+    "grid|--grid is not supported yet|hit^--grid^x.vdb"
+    "missing_rays|cannot open no-such-rays\\.txt|hit^--points^${hit}/points.txt^--radius^1^no-such-rays.txt")
+  foreach(refusal IN LISTS hit_refusals)
+    string(REPLACE "|" ";" fields "${refusal}")
+    list(GET fields 0 name)
+    list(GET fields 1 message)
+    list(GET fields 2 command)
+    string(REPLACE "^" ";" command "${command}")
+    tool_test(hit_refuses.${name} 2 ARGS ${command} MATCH "${message}" EXPECTED ${here}/grid/empty.txt)
+  endforeach()
+  tool_test(hit_help 0 ARGS hit --help MATCH "--points FILE.*--radius.*--voxel-size.*--all.*--any")
+endif()
+
 # `celldda render --slice` (built with libpng): each picture read back whole with libpng, every
 # count the command prints checked against `celldda trace` on the same ray, and each refusal
 # leaving no file (render_slice_check.cmake).
@@ -233,6 +270,24 @@ if(PNG_FOUND)
   endforeach()
   tool_test(render_slice_help 0 ARGS render --slice --help
     MATCH "--ray.*--precision float.double.*--cells N.*--pixels-per-cell P.*--output FILE")
-  tool_test(render_without_slice 2 ARGS render --output x.png MATCH "celldda render: this build draws only --slice")
   tool_test(help_lists_render 0 ARGS --help MATCH "render   --slice")
+  # `celldda render` (points, built with OpenVDB too): the built-in scene and a points file; the
+  # celldda panel must equal, pixel by pixel, the first hit of a brute force over every ball,
+  # and the node DDA must be seen to clip (missed pixels); the picture read back whole.
+  if(TARGET celldda_scenes)
+    set(points_dir ${CMAKE_CURRENT_BINARY_DIR}/render_points)
+    file(MAKE_DIRECTORY ${points_dir})
+    tool_test(render_points.built_in 0 ARGS render --size 48 --seed 3 --output ${points_dir}/built-in.png
+      MATCH "scene: built-in, seed 3, 100 points\nnode DDA +2304 rays, [0-9]+ rays/s, [0-9]+ hits; of the brute force's hits: [1-9][0-9]* missed[^\n]*\nseed, float +2304 rays[^\n]*\ncelldda +2304 rays, [0-9]+ rays/s, [0-9]+ hits; of the brute force's hits: 0 missed, 0 on another ball\nPNG 176x[0-9]+ ")
+    tool_test(render_points.file 0 ARGS render --size 40 --points ${here}/hit/points.txt --radius 0.5
+      --output ${points_dir}/file.png MATCH "scene: .*points.txt, 6 points")
+    add_test(NAME tool.render_points.png_reads_back
+      COMMAND $<TARGET_FILE:celldda_png_read_check> ${points_dir}/built-in.png)
+    set_tests_properties(tool.render_points.png_reads_back PROPERTIES DEPENDS tool.render_points.built_in
+      PASS_REGULAR_EXPRESSION "^png 176 [0-9]+ colours ([2-9][0-9]|[0-9][0-9][0-9]+) rgb")
+    tool_test(render_points.grid_refused 2 ARGS render --grid x.vdb --output x.png MATCH "--grid is not supported yet")
+    tool_test(render_points.no_output 2 ARGS render --size 40 MATCH "--output is required")
+    tool_test(render_points.bad_size 2 ARGS render --size 9 --output x.png MATCH "--size takes 32 to 2048, not 9")
+    tool_test(render_points.help 0 ARGS render --help MATCH "node DDA.*seed, float.*celldda.*--points FILE.*--size N")
+  endif()
 endif()

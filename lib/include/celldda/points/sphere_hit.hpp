@@ -1,5 +1,6 @@
-// Exact ray/sphere decisions in index space: whether a closed ball meets a ray's segment, the
-// entry time correctly rounded, and the exact order of two balls' entry times along one ray.
+// Exact ray/sphere decisions, in whatever space the ray and ball share (index or world): whether
+// a closed ball meets a ray's segment, the entry time correctly rounded, and the exact order of
+// two balls' entry times along one ray.
 //
 // Method (the style of CGAL's Intersections_3 predicates: every decision a sign of a
 // polynomial in the inputs, filtered then exact). For the ray o + t d, t in [t0, t1], and the
@@ -51,7 +52,7 @@
 
 namespace celldda::points {
 
-/// The closed ball |p - center| <= radius, in index space.
+/// The closed ball |p - center| <= radius, in the coordinates of the rays it is tested with.
 struct Sphere {
   std::array<double, 3> center{};
   double radius = 0;

@@ -1,0 +1,202 @@
+// Hand cases of the PointIndexGrid point queries: the seed's clipped sphere (a ball reaching
+// into the neighbouring cell that the ray passes), ties by index, a ray starting inside, a
+// tangent ray, a zero radius, early stops, and every refusal with its reason.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include <openvdb/openvdb.h>
+#include <openvdb/tools/PointIndexGrid.h>
+
+#include "celldda/points/point_hits.hpp"
+#include "celldda_openvdb/point_index_hits.hpp"
+#include "celldda_oracle_points/sphere_reference.hpp"
+
+namespace celldda::vdb {
+namespace {
+
+struct PointList {
+  using PosType = ::openvdb::Vec3R;
+  using value_type = ::openvdb::Vec3R;
+  std::vector<::openvdb::Vec3R> positions;
+  std::size_t size() const { return positions.size(); }
+  void getPos(std::size_t n, ::openvdb::Vec3R& xyz) const { xyz = positions[n]; }
+};
+
+// A point set with its grid and spheres, voxel size 1 unless given.
+struct Fixture {
+  PointList points;
+  std::vector<double> radii;
+  ::openvdb::tools::PointIndexGrid::Ptr grid;
+  std::optional<PointIndexSpheres<PointList>> spheres;
+
+  Fixture(std::vector<::openvdb::Vec3R> positions, PointRadii radii_in,
+          ::openvdb::math::Transform::Ptr transform = ::openvdb::math::Transform::createLinearTransform(1.0)) {
+    ::openvdb::initialize();
+    points.positions = std::move(positions);
+    grid = ::openvdb::tools::createPointIndexGrid<::openvdb::tools::PointIndexGrid>(points, *transform);
+    spheres.emplace(*grid, points, radii_in);
+  }
+};
+
+Ray<double> ray_of(std::array<double, 3> o, std::array<double, 3> d, double t0, double t1) {
+  Ray<double> ray;
+  ray.origin = o;
+  ray.direction = d;
+  ray.t0 = t0;
+  ray.t1 = t1;
+  return ray;
+}
+
+TEST(PointIndexCases, ABallReachingIntoTheNextCellIsHit) {
+  // The ball of radius 0.4 at x = 0.45 lies in cell 0 and reaches x = 0.85; the ray at x = 0.8
+  // passes only cells with i = 1 (the seed's figure: a node DDA on cell 1's points clips it).
+  Fixture f({{0.45, 0, 0}}, PointRadii{0.4});
+  ASSERT_EQ(f.spheres->error(), PointSetError::none);
+  const Ray<double> ray = ray_of({0.8, -5, 0}, {0, 1, 0}, 0, 10);
+  const std::optional<points::PointHit> hit = points::first_hit(f.spheres->scene(), ray);
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->id, 0u);
+  EXPECT_TRUE(oracle::points::is_rounded_entry_time(ray, {{0.45, 0, 0}, 0.4}, hit->t));
+  EXPECT_NEAR(hit->t, 5 - std::sqrt(0.4 * 0.4 - 0.35 * 0.35), 1e-12);  // a sanity value only
+}
+
+TEST(PointIndexCases, EqualEntryTimesGoToTheSmallerIndex) {
+  Fixture f({{3, 0.25, 0}, {-2, 0, 0}, {3, 0.25, 0}, {3, -0.25, 0}}, PointRadii{0.5});
+  const Ray<double> ray = ray_of({0, 0, 0}, {1, 0, 0}, 0, 10);
+  // Points 0, 2 and 3 are entered at the same time, 3 - sqrt(0.1875); point 1 lies behind.
+  const std::optional<points::PointHit> hit = points::first_hit(f.spheres->scene(), ray);
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->id, 0u);
+  std::vector<std::uint64_t> all;
+  ASSERT_TRUE(points::for_each_hit(f.spheres->scene(), ray, [&](const points::PointHit& h) {
+                all.push_back(h.id);
+                return true;
+              }).ok());
+  EXPECT_EQ(all, (std::vector<std::uint64_t>{0, 2, 3}));
+}
+
+TEST(PointIndexCases, ARayStartingInsideHitsAtT0) {
+  Fixture f({{1, 1, 1}}, PointRadii{0.75});
+  const Ray<double> ray = ray_of({1.5, 1, 1}, {0, 0, -1}, 0.125, 10);
+  const std::optional<points::PointHit> hit = points::first_hit(f.spheres->scene(), ray);
+  ASSERT_TRUE(hit);
+  EXPECT_TRUE(hit->inside_at_t0);
+  EXPECT_EQ(hit->t, 0.125);
+  EXPECT_EQ(hit->position, (std::array<double, 3>{1.5, 1, 0.875}));
+}
+
+TEST(PointIndexCases, ATangentRayHitsAtItsOnePoint) {
+  Fixture f({{0, 1, 0}}, PointRadii{1});
+  const Ray<double> ray = ray_of({-5, 0, 0}, {1, 0, 0}, 0, 10);
+  const std::optional<points::PointHit> hit = points::first_hit(f.spheres->scene(), ray);
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->t, 5);
+  EXPECT_EQ(hit->position, (std::array<double, 3>{0, 0, 0}));
+  EXPECT_EQ(hit->normal, (std::array<double, 3>{0, -1, 0}));
+  // 2^-40 below the tangent the ray misses.
+  EXPECT_FALSE(points::first_hit(f.spheres->scene(), ray_of({-5, -0x1p-40, 0}, {1, 0, 0}, 0, 10)));
+}
+
+TEST(PointIndexCases, AZeroRadiusPointOnTheRayIsHit) {
+  Fixture f({{2, 0.5, 0.5}}, PointRadii{0});
+  const Ray<double> ray = ray_of({0, 0.5, 0.5}, {1, 0, 0}, 0, 10);
+  const std::optional<points::PointHit> hit = points::first_hit(f.spheres->scene(), ray);
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->t, 2);
+  EXPECT_EQ(hit->normal, (std::array<double, 3>{-1, 0, 0}));  // -d / |d| for a zero radius
+}
+
+TEST(PointIndexCases, PerPointRadiiGrowTheReachByTheLargest) {
+  Fixture f({{0, 0, 0}, {10, 0, 0}}, PointRadii{});
+  const std::vector<double> radii{0.25, 2.5};
+  PointIndexSpheres<PointList> spheres(*f.grid, f.points, PointRadii{0, &radii});
+  ASSERT_EQ(spheres.error(), PointSetError::none);
+  EXPECT_EQ(spheres.max_radius(), 2.5);
+  EXPECT_EQ(spheres.reach(), (std::array<std::int64_t, 3>{3, 3, 3}));
+  // The ray passes 2.25 voxels beside point 1: only its large ball reaches it.
+  const std::optional<points::PointHit> hit =
+      points::first_hit(spheres.scene(), ray_of({-3, 2.25, 0}, {1, 0, 0}, 0, 20));
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->id, 1u);
+}
+
+TEST(PointIndexCases, SinksStopAndAnyHitStopsAtTheFirstFound) {
+  Fixture f({{1, 0, 0}, {2, 0, 0}, {3, 0, 0}}, PointRadii{0.25});
+  const Ray<double> ray = ray_of({0, 0, 0}, {1, 0, 0}, 0, 10);
+  int reported = 0;
+  const points::PointQueryStatus status =
+      points::for_each_hit(f.spheres->scene(), ray, [&](const points::PointHit&) {
+        ++reported;
+        return false;
+      });
+  EXPECT_TRUE(status.ok());
+  EXPECT_TRUE(status.stopped);
+  EXPECT_EQ(reported, 1);
+  points::PointQueryStatus any_status;
+  EXPECT_TRUE(points::any_hit(f.spheres->scene(), ray, &any_status));
+  EXPECT_EQ(any_status.points_tested, 1u);
+  EXPECT_FALSE(any_status.stopped);
+}
+
+TEST(PointIndexCases, AnEmptySetHasNoHits) {
+  Fixture f({}, PointRadii{1});
+  ASSERT_EQ(f.spheres->error(), PointSetError::none);
+  points::PointQueryStatus status;
+  EXPECT_FALSE(points::first_hit(f.spheres->scene(), ray_of({0, 0, 0}, {1, 1, 1}, 0, 100), &status));
+  EXPECT_TRUE(status.ok());
+  EXPECT_EQ(status.points_tested, 0u);
+}
+
+TEST(PointIndexCases, RaysOutsideTheDomainAreRefused) {
+  Fixture f({{1, 0, 0}}, PointRadii{0.5});
+  points::PointQueryStatus status;
+  EXPECT_FALSE(points::first_hit(f.spheres->scene(),
+                                 ray_of({0, 0, 0}, {1, 0, 0}, 0, INFINITY), &status));
+  EXPECT_EQ(status.ray_error, points::SphereError::non_finite);
+  EXPECT_FALSE(points::any_hit(f.spheres->scene(), ray_of({0, 0, 0}, {0, 0, 0}, 0, 1), &status));
+  EXPECT_EQ(status.ray_error, points::SphereError::zero_direction);
+  EXPECT_FALSE(points::for_each_hit(f.spheres->scene(), ray_of({0, 0, 0}, {1, 0, 0}, 2, 1),
+                                    [](const points::PointHit&) { return true; })
+                   .ok());
+}
+
+TEST(PointIndexCases, PointSetsThatCannotBeTracedSayWhy) {
+  namespace math = ::openvdb::math;
+  {
+    math::Transform::Ptr rotated = math::Transform::createLinearTransform(1.0);
+    rotated->preRotate(0.5, math::Z_AXIS);
+    Fixture f({{1, 0, 0}}, PointRadii{0.5}, rotated);
+    EXPECT_EQ(f.spheres->error(), PointSetError::map_not_axis_aligned);
+    EXPECT_EQ(f.spheres->map_error(), world::MapError::not_axis_aligned);
+  }
+  EXPECT_EQ(Fixture({{1, 0, 0}}, PointRadii{-1}).spheres->error(), PointSetError::radius_outside_domain);
+  EXPECT_EQ(Fixture({{1, 0, 0}}, PointRadii{NAN}).spheres->error(), PointSetError::radius_outside_domain);
+  {
+    const std::vector<double> two{1, 1};
+    Fixture f({{1, 0, 0}}, PointRadii{});
+    EXPECT_EQ(PointIndexSpheres<PointList>(*f.grid, f.points, PointRadii{0, &two}).error(),
+              PointSetError::radius_count);
+  }
+  EXPECT_EQ(Fixture({{0x1p-70, 0, 0}}, PointRadii{1}).spheres->error(),
+            PointSetError::point_outside_domain);
+  EXPECT_EQ(Fixture({{1, 0, 0}}, PointRadii{5000}).spheres->error(), PointSetError::reach_too_large);
+  {
+    Fixture f({{1, 0, 0}, {2, 0, 0}}, PointRadii{1});
+    PointList fewer;
+    fewer.positions = {{1, 0, 0}};
+    EXPECT_EQ(PointIndexSpheres<PointList>(*f.grid, fewer, PointRadii{1}).error(),
+              PointSetError::index_out_of_range);
+  }
+  for (PointSetError e : {PointSetError::map_not_axis_aligned, PointSetError::index_out_of_range,
+                          PointSetError::radius_count, PointSetError::point_outside_domain,
+                          PointSetError::radius_outside_domain, PointSetError::cell_out_of_range,
+                          PointSetError::reach_too_large})
+    EXPECT_STRNE(describe(e), describe(PointSetError::none));
+}
+
+}  // namespace
+}  // namespace celldda::vdb

@@ -1,0 +1,122 @@
+// Test support: the point queries (celldda/points/point_hits.hpp) of one scene and ray against
+// the brute force: every ball tested by oracle/points's CORE reference (hit or not, the exact
+// order of entry times, ties by index), never by the library. Shared by the OpenVDB tests,
+// the properties and the fuzz target.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "celldda/points/point_hits.hpp"
+#include "celldda/points/sphere_hit.hpp"
+#include "celldda/ray.hpp"
+#include "celldda_oracle_points/sphere_reference.hpp"
+
+namespace celldda::testing {
+
+inline oracle::points::Ball reference_ball(const points::Sphere& s) { return {s.center, s.radius}; }
+
+/// Every ball the ray meets, in exact entry order, ties by index: the brute force.
+inline std::vector<std::uint64_t> brute_force_hits(const std::vector<points::Sphere>& balls,
+                                                   const Ray<double>& ray) {
+  std::vector<std::uint64_t> hits;
+  for (std::uint64_t n = 0; n < balls.size(); ++n)
+    if (oracle::points::ball_meets_segment(ray, reference_ball(balls[n]))) hits.push_back(n);
+  std::stable_sort(hits.begin(), hits.end(), [&](std::uint64_t a, std::uint64_t b) {
+    return oracle::points::compare_entry_times(ray, reference_ball(balls[a]),
+                                               reference_ball(balls[b])) < 0;
+  });
+  return hits;
+}
+
+/// A scene's buckets, recording every point tested.
+template <class Buckets>
+struct RecordingBuckets {
+  const Buckets& buckets;
+  std::vector<std::uint64_t>& tested;
+  template <class F>
+  bool for_each_point(const Index3& cell, F&& f) const {
+    return buckets.for_each_point(cell, [&](std::uint64_t id, const points::Sphere& ball) {
+      tested.push_back(id);
+      return f(id, ball);
+    });
+  }
+};
+
+/// What one ray's check found.
+struct PointHitsCheck {
+  std::string difference;  ///< empty when every query agrees with the brute force
+  std::vector<std::uint64_t> expected;  ///< the brute force's hits, in order
+  std::uint64_t tested_for_all = 0;     ///< balls for_each_hit tested
+  std::uint64_t tested_for_first = 0;   ///< balls first_hit tested
+};
+
+namespace detail {
+
+inline std::string id_list(const std::vector<std::uint64_t>& ids) {
+  std::string text;
+  for (std::uint64_t id : ids) text += " " + std::to_string(id);
+  return text.empty() ? " (none)" : text;
+}
+
+}  // namespace detail
+
+/// Checks for_each_hit (the ids in order, each time the entry time correctly rounded, no ball
+/// tested twice), first_hit and any_hit on `scene` for a ray in the sphere domain; `balls[n]`
+/// is point n's ball.
+template <class ReachView, class Buckets>
+PointHitsCheck check_point_hits(const points::PointScene<ReachView, Buckets>& scene,
+                                const std::vector<points::Sphere>& balls, const Ray<double>& ray) {
+  PointHitsCheck check;
+  check.expected = brute_force_hits(balls, ray);
+  std::vector<std::uint64_t> tested;
+  const RecordingBuckets<Buckets> recording{scene.buckets, tested};
+  const points::PointScene<ReachView, RecordingBuckets<Buckets>> recorded{
+      scene.reach_view, recording, scene.map, scene.reach};
+  std::vector<std::uint64_t> all;
+  std::vector<double> times;
+  const points::PointQueryStatus status = points::for_each_hit(recorded, ray, [&](const points::PointHit& h) {
+    all.push_back(h.id);
+    times.push_back(h.t);
+    return true;
+  });
+  check.tested_for_all = tested.size();
+  if (!status.ok()) {
+    check.difference = "a ray in the domain was refused";
+    return check;
+  }
+  if (all != check.expected) {
+    check.difference = "all hits:" + detail::id_list(all) + "\nexpected:" + detail::id_list(check.expected);
+    return check;
+  }
+  for (std::size_t i = 0; i < all.size(); ++i)
+    if (!oracle::points::is_rounded_entry_time(ray, reference_ball(balls[all[i]]), times[i])) {
+      check.difference = "point " + std::to_string(all[i]) + ": its time is not the rounded entry time";
+      return check;
+    }
+  std::sort(tested.begin(), tested.end());
+  if (std::adjacent_find(tested.begin(), tested.end()) != tested.end()) {
+    check.difference = "a point tested twice";
+    return check;
+  }
+  tested.clear();
+  const std::optional<points::PointHit> first = points::first_hit(recorded, ray);
+  check.tested_for_first = tested.size();
+  if (first.has_value() != !check.expected.empty() ||
+      (first && (first->id != check.expected.front() || first->t != times.front()))) {
+    check.difference = "first hit:" + detail::id_list(first ? std::vector<std::uint64_t>{first->id}
+                                                            : std::vector<std::uint64_t>{});
+    return check;
+  }
+  const std::optional<points::PointHit> any = points::any_hit(scene, ray);
+  if (any.has_value() != !check.expected.empty() ||
+      (any && std::find(all.begin(), all.end(), any->id) == all.end()))
+    check.difference = "any hit:" + detail::id_list(any ? std::vector<std::uint64_t>{any->id}
+                                                        : std::vector<std::uint64_t>{});
+  return check;
+}
+
+}  // namespace celldda::testing

@@ -1,0 +1,208 @@
+#include "hit_command.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <openvdb/openvdb.h>
+#include <openvdb/tools/PointIndexGrid.h>
+
+#include "celldda/points/point_hits.hpp"
+#include "celldda/trace_text.hpp"
+#include "celldda_openvdb/point_index_hits.hpp"
+#include "line_reader.hpp"
+#include "point_file.hpp"
+#include "ray_input.hpp"
+
+namespace celldda::tool {
+
+namespace {
+
+const char* const hit_usage =
+    "usage: celldda hit --points FILE [--radius R] [--voxel-size V] [--all | --any] [file...]\n"
+    "\n"
+    "Intersects rays with points, each point a ball (contract section 13). FILE holds one\n"
+    "point a line, 'x y z [radius]' in world coordinates (any strtod syntax; blank and '#'\n"
+    "lines skipped); point n is the n-th point line. A line without a radius takes --radius.\n"
+    "The points are bucketed in a PointIndexGrid of voxel size V (default 1), cell-centred.\n"
+    "Rays, one a line 'ox oy oz dx dy dz t0 t1' in world coordinates (t0, t1 finite), come\n"
+    "from the files or standard input ('-' or no file). For ray n it prints:\n"
+    "  (default)  the first hit, the ball entered first (ties: the smaller index):\n"
+    "             'hit n id t' (id: the point's index, t the entry time in %a), or 'miss n'\n"
+    "  --all      every hit in increasing t (ties by index), one 'hit n id t' line each,\n"
+    "             or 'miss n'\n"
+    "  --any      one hit, the first found (a shadow ray's question), or 'miss n'\n"
+    "or 'error n <reason>'. Every decision is exact and t is correctly rounded.\n"
+    "Exit status: 0 every ray answered, 1 any ray rejected or unreadable, 2 bad arguments or\n"
+    "a points file that cannot be read or traced (nothing is printed on standard output).\n";
+
+enum class HitQuery { first, all, any };
+
+struct HitOptions {
+  std::string points_path;
+  bool has_radius = false;
+  double radius = 0;
+  double voxel_size = 1;
+  HitQuery query = HitQuery::first;
+  std::vector<std::string> inputs;
+};
+
+int fail(const std::string& message) {
+  std::fprintf(stderr, "celldda hit: %s\n", message.c_str());
+  return 2;
+}
+
+int bad_arguments(const std::string& message) {
+  std::fprintf(stderr, "celldda hit: %s\ntry 'celldda hit --help'\n", message.c_str());
+  return 2;
+}
+
+bool parse_double(const std::string& text, double& value) {
+  char* end = nullptr;
+  value = std::strtod(text.c_str(), &end);
+  return !text.empty() && *end == '\0';
+}
+
+// Fills `options`; returns -1 to go on, or the exit status to stop with.
+int parse_arguments(int argc, char** argv, HitOptions& options) {
+  bool only_files = false;
+  int queries = 0;
+  for (int i = 0; i < argc; ++i) {
+    std::string arg = argv[i];
+    if (only_files || arg == "-" || arg.rfind("-", 0) != 0) {
+      options.inputs.push_back(arg);
+      continue;
+    }
+    if (arg == "--") {
+      only_files = true;
+    } else if (arg == "-h" || arg == "--help") {
+      std::fputs(hit_usage, stdout);
+      return 0;
+    } else if (arg == "--all" || arg == "--any") {
+      options.query = arg == "--all" ? HitQuery::all : HitQuery::any;
+      ++queries;
+    } else if (arg == "--grid") {
+      return fail("--grid is not supported yet: this version hits the points of a --points "
+                  "file only (PointDataGrid files are not traced)");
+    } else {
+      std::string value;
+      const std::size_t equals = arg.find('=');
+      if (equals != std::string::npos) {
+        value = arg.substr(equals + 1);
+        arg.resize(equals);
+      } else if (arg == "--points" || arg == "--radius" || arg == "--voxel-size") {
+        if (i + 1 == argc) return bad_arguments("missing value for " + arg);
+        value = argv[++i];
+      } else {
+        return bad_arguments("unknown option " + arg);
+      }
+      if (arg == "--points") {
+        options.points_path = value;
+      } else if (arg == "--radius") {
+        if (!parse_double(value, options.radius) || !(options.radius >= 0) || !std::isfinite(options.radius))
+          return bad_arguments("--radius takes a finite number >= 0, not " + value);
+        options.has_radius = true;
+      } else if (arg == "--voxel-size") {
+        if (!parse_double(value, options.voxel_size) || !(options.voxel_size > 0) ||
+            !std::isfinite(options.voxel_size))
+          return bad_arguments("--voxel-size takes a finite number > 0, not " + value);
+      } else {
+        return bad_arguments("unknown option " + arg);
+      }
+    }
+  }
+  if (options.points_path.empty()) return bad_arguments("--points takes a file name");
+  if (queries > 1) return bad_arguments("give one of --all, --any");
+  if (options.inputs.empty()) options.inputs.push_back("-");
+  return -1;
+}
+
+void print_hit(std::uint64_t n, const points::PointHit& hit) {
+  std::printf("hit %llu %llu %a\n", static_cast<unsigned long long>(n),
+              static_cast<unsigned long long>(hit.id), hit.t + 0.0);
+}
+
+// Why a query failed, in words.
+const char* reason_of(const points::PointQueryStatus& status) {
+  if (status.ray_error != points::SphereError::none) return points::describe(status.ray_error);
+  if (status.walk_error != RayError::none) return describe(status.walk_error);
+  return points::describe(status.point_error);
+}
+
+template <class Scene>
+bool answer_ray(const Scene& scene, HitQuery query, const Ray<double>& ray, std::uint64_t n,
+                std::vector<points::PointHit>& pending) {
+  points::PointQueryStatus status;
+  if (query == HitQuery::all) {
+    bool any = false;
+    // Hits arrive in order; the first print waits until the query is known to be valid, which
+    // it is once any hit is reported (the ray's checks come first).
+    status = points::for_each_hit(
+        scene, ray,
+        [&](const points::PointHit& hit) {
+          print_hit(n, hit);
+          any = true;
+          return true;
+        },
+        pending);
+    if (status.ok() && !any) std::printf("miss %llu\n", static_cast<unsigned long long>(n));
+  } else {
+    const std::optional<points::PointHit> hit = query == HitQuery::first
+                                                    ? points::first_hit(scene, ray, &status)
+                                                    : points::any_hit(scene, ray, &status);
+    if (hit) print_hit(n, *hit);
+    else if (status.ok()) std::printf("miss %llu\n", static_cast<unsigned long long>(n));
+  }
+  if (status.ok()) return true;
+  text::print_error(stdout, n, reason_of(status));
+  return false;
+}
+
+}  // namespace
+
+int run_hit(int argc, char** argv) {
+  HitOptions options;
+  const int stop = parse_arguments(argc, argv, options);
+  if (stop >= 0) return stop;
+  std::vector<std::unique_ptr<LineReader>> readers;
+  for (const std::string& path : options.inputs) {
+    readers.push_back(std::make_unique<LineReader>(path));
+    if (!readers.back()->ok()) return bad_arguments("cannot open " + path);
+  }
+  PointFile points;
+  std::string error;
+  if (!read_point_file(options.points_path, options.has_radius, options.radius, points, error))
+    return fail(error);
+  ::openvdb::initialize();
+  const ::openvdb::math::Transform::Ptr transform =
+      ::openvdb::math::Transform::createLinearTransform(options.voxel_size);
+  const auto grid =
+      ::openvdb::tools::createPointIndexGrid<::openvdb::tools::PointIndexGrid>(points, *transform);
+  const vdb::PointRadii radii{options.radius, points.radii.empty() ? nullptr : &points.radii};
+  const vdb::PointIndexSpheres<PointFile> spheres(*grid, points, radii);
+  if (spheres.error() != vdb::PointSetError::none) {
+    const std::string why = spheres.error() == vdb::PointSetError::map_not_axis_aligned
+                                ? world::describe(spheres.map_error())
+                                : vdb::describe(spheres.error());
+    return fail(options.points_path + ": " + why);
+  }
+  const auto scene = spheres.scene();
+  std::vector<points::PointHit> pending;
+  return answer_input_rays(readers, text::Precision::float64, [&](const auto& ray, std::uint64_t n) {
+    Ray<double> wide;  // the rays are read in double; a float ray would widen exactly
+    for (int a = 0; a < 3; ++a) {
+      wide.origin[a] = ray.origin[a];
+      wide.direction[a] = ray.direction[a];
+    }
+    wide.t0 = ray.t0;
+    wide.t1 = ray.t1;
+    return answer_ray(scene, options.query, wide, n, pending);
+  });
+}
+
+}  // namespace celldda::tool
