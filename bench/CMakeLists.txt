@@ -45,6 +45,16 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(tree_baselines_nanovdb.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 endif()
 
+# The points benchmarks (issue 9): celldda's point hits beside the seed's recipe from OpenVDB
+# parts and Embree's sphere points (Debian's libembree-dev), when Embree is found.
+find_package(embree 3 QUIET)
+if(embree_FOUND)
+  add_executable(celldda-bench-points points_benchmarks.cpp points_embree.cpp)
+  target_link_libraries(celldda-bench-points PRIVATE celldda::openvdb embree benchmark::benchmark celldda_project_options)
+else()
+  message(STATUS "celldda: Embree not found (libembree-dev): no celldda-bench-points")
+endif()
+
 add_executable(celldda-bench benchmarks.cpp)
 target_link_libraries(celldda-bench PRIVATE celldda_bench_implementations celldda_bench_trees celldda_project_options)
 

@@ -29,7 +29,7 @@ celldda_build_packages=(g++ cmake ninja-build libgtest-dev libcgal-dev libgmp-de
 # The fuzz targets and the sanitizer builds (clang with libFuzzer and the sanitizer runtimes).
 celldda_fuzz_packages=(clang libclang-rt-14-dev)
 # The benchmarks, their OpenVDB and NanoVDB baselines and the report's plot.
-celldda_bench_packages=(libbenchmark-dev gnuplot-nox)
+celldda_bench_packages=(libbenchmark-dev gnuplot-nox libembree-dev)
 # The coverage report (scripts/coverage).
 celldda_coverage_packages=(gcovr)
 # The mutation campaign (scripts/mutants): the script, patches, and a compiler cache that makes

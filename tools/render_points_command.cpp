@@ -84,12 +84,12 @@ struct PixelHit {
   std::array<double, 3> normal{};
 };
 
-template <class Spheres>
-PixelHit nearest_in_cell(const Spheres& spheres, const Index3& cell, const Ray<double>& ray) {
+template <class Cursor>
+PixelHit nearest_in_cell(Cursor& cursor, const Index3& cell, const Ray<double>& ray) {
   PixelHit best;
   std::optional<points::SphereEntry> best_entry;
   points::Sphere best_ball;
-  spheres.for_each_point(cell, [&](std::uint64_t id, const points::Sphere& ball) {
+  cursor.for_each_point(cell, [&](std::uint64_t id, const points::Sphere& ball) {
     const points::SphereEntry e = points::sphere_entry(ray, ball);
     if (!e.hit) return true;
     if (!best_entry || points::compare_entries(ray, ball, e, best_ball, *best_entry) < 0) {
@@ -116,9 +116,10 @@ PixelHit first_hit_by_lookup(const Spheres& spheres, const Ray<T>& traced, Grid 
   ray.t0 = traced.t0;
   ray.t1 = traced.t1;
   PixelHit found;
+  auto cursor = spheres.cursor();
   // trace() has no early exit: once a hit is found, the remaining entries are passed over.
   trace(traced, grid, mode, 4096, [&](const Entry<T>& entry) {
-    if (!found.hit) found = nearest_in_cell(spheres, entry.ijk, ray);
+    if (!found.hit) found = nearest_in_cell(cursor, entry.ijk, ray);
   });
   return found;
 }

@@ -37,13 +37,20 @@ template <class Buckets>
 struct RecordingBuckets {
   const Buckets& buckets;
   std::vector<std::uint64_t>& tested;
-  template <class F>
-  bool for_each_point(const Index3& cell, F&& f) const {
-    return buckets.for_each_point(cell, [&](std::uint64_t id, const points::Sphere& ball) {
-      tested.push_back(id);
-      return f(id, ball);
-    });
-  }
+
+  template <class Inner>
+  struct Cursor {
+    Inner inner;  // the buckets' own cursor (an object, or a const reference)
+    std::vector<std::uint64_t>& tested;
+    template <class F>
+    bool for_each_point(const Index3& cell, F&& f) {
+      return inner.for_each_point(cell, [&](std::uint64_t id, const points::Sphere& ball) {
+        tested.push_back(id);
+        return f(id, ball);
+      });
+    }
+  };
+  auto cursor() const { return Cursor<decltype(buckets.cursor())>{buckets.cursor(), tested}; }
 };
 
 /// What one ray's check found.

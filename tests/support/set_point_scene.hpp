@@ -61,7 +61,8 @@ class SetPointScene {
     return true;
   }
 
-  /// The buckets of point_hits.hpp.
+  /// The buckets of point_hits.hpp: the scene is its own cursor (it caches nothing).
+  const SetPointScene& cursor() const { return *this; }
   template <class F>
   bool for_each_point(const Index3& cell, F&& f) const {
     const auto found = buckets_.find(cell);

@@ -12,7 +12,8 @@
 //     one voxel per step on every axis), as a MaskTree.
 // Queries run on scene(), with celldda/points/point_hits.hpp's first_hit, any_hit and
 // for_each_hit; they read the grid, the point array and the radii and never write them, and
-// hold no ValueAccessor, so any number of threads may query at once.
+// each query holds its own unregistered ValueAccessor (Cursor), so any number of threads may
+// query at once.
 #pragma once
 
 #include <algorithm>
@@ -114,26 +115,38 @@ class PointIndexSpheres {
   double max_radius() const { return max_radius_; }
   std::int64_t displacement() const { return displacement_; }
   const std::array<std::int64_t, 3>& reach() const { return reach_; }
+  /// The bytes the reach tree holds (OpenVDB's memUsage), beyond the grid's own.
+  std::size_t reach_tree_bytes() const { return static_cast<std::size_t>(reach_tree_.memUsage()); }
 
   /// What the point queries walk (valid while this object lives; error() must be none).
   points::PointScene<ReachView, PointIndexSpheres> scene() const {
     return {*reach_view_, *this, map_, reach_};
   }
 
-  /// The buckets of point_hits.hpp: each point of voxel `cell` as (its index, its ball).
+  /// One query's view of the buckets (point_hits.hpp): an unregistered ValueAccessor of its
+  /// own caches the last leaf, so that the cells of a step, mostly in one leaf, cost one
+  /// descent of the tree.
+  class Cursor {
+   public:
+    explicit Cursor(const PointIndexSpheres& spheres) : spheres_(spheres), accessor_(spheres.tree_) {}
+    /// Each point of voxel `cell` as (its index, its ball); false when f stopped.
+    template <class F>
+    bool for_each_point(const Index3& cell, F&& f) {
+      return spheres_.for_each_point_of(accessor_.probeConstLeaf(::openvdb::Coord(cell[0], cell[1], cell[2])),
+                                        cell, f);
+    }
+
+   private:
+    const PointIndexSpheres& spheres_;
+    ::openvdb::tree::ValueAccessor<const Tree, /*IsSafe=*/false> accessor_;
+  };
+  Cursor cursor() const { return Cursor(*this); }
+
+  /// Each point of voxel `cell` as (its index, its ball), without a cursor; false when f
+  /// stopped.
   template <class F>
   bool for_each_point(const Index3& cell, F&& f) const {
-    const ::openvdb::Coord ijk(cell[0], cell[1], cell[2]);
-    const auto* leaf = tree_.probeConstLeaf(ijk);
-    if (leaf == nullptr) return true;
-    const ::openvdb::PointIndex32* begin = nullptr;
-    const ::openvdb::PointIndex32* end = nullptr;
-    if (!leaf->getIndices(ijk, begin, end)) return true;
-    for (const auto* index = begin; index != end; ++index) {
-      const std::uint64_t n = static_cast<std::uint32_t>(*index);
-      if (!f(n, ball(n))) return false;
-    }
-    return true;
+    return for_each_point_of(tree_.probeConstLeaf(::openvdb::Coord(cell[0], cell[1], cell[2])), cell, f);
   }
 
   /// Point n's ball, world coordinates.
@@ -147,6 +160,19 @@ class PointIndexSpheres {
   }
 
  private:
+  template <class Leaf, class F>
+  bool for_each_point_of(const Leaf* leaf, const Index3& cell, F&& f) const {
+    if (leaf == nullptr) return true;
+    const ::openvdb::PointIndex32* begin = nullptr;
+    const ::openvdb::PointIndex32* end = nullptr;
+    if (!leaf->getIndices(::openvdb::Coord(cell[0], cell[1], cell[2]), begin, end)) return true;
+    for (const auto* index = begin; index != end; ++index) {
+      const std::uint64_t n = static_cast<std::uint32_t>(*index);
+      if (!f(n, ball(n))) return false;
+    }
+    return true;
+  }
+
   static bool in_domain(double x) {
     const double m = std::fabs(x);
     return m == 0 || (m >= points::domain_min && m <= points::domain_max);

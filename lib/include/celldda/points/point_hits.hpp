@@ -7,10 +7,13 @@
 // OpenVDB's PointIndexGrid):
 //   - a reach view: a tree view (tree/tree_view.hpp) whose active voxels include every cell
 //     within `reach` of a nonempty bucket;
-//   - buckets B with
-//       template <class F> bool for_each_point(const Index3& cell, F&& f) const;
+//   - buckets B with a cursor, `B::cursor() const`, returning an object (or a const reference
+//     to one) with
+//       template <class F> bool for_each_point(const Index3& cell, F&& f);
 //     calling f(std::uint64_t id, const Sphere& ball) for each point bucketed in `cell` (the
-//     ball in world coordinates), stopping and returning false when f returns false;
+//     ball in world coordinates), stopping and returning false when f returns false. Each query
+//     takes its own cursor, which may cache what it looked up last (an OpenVDB ValueAccessor):
+//     the buckets themselves stay read-only;
 //   - the axis-aligned map of the cells (voxel n's world box is index-space [n - 1/2, n + 1/2))
 //     and the reach of grown_cells.hpp's Claim 1.
 // The queries keep no state between calls and the scene is read-only, so many threads may
@@ -130,9 +133,10 @@ PointQueryStatus walk(const PointScene<ReachView, Buckets>& scene, const Ray<dou
     status.stopped = true;
     return false;
   };
+  decltype(auto) cursor = scene.buckets.cursor();
   const auto look = [&](const Index3& cell) {
     ++status.cells_looked_into;
-    return scene.buckets.for_each_point(cell, test_ball);
+    return cursor.for_each_point(cell, test_ball);
   };
   const tree::QueryResult result = tree::for_each_active(
       scene.reach_view, scene.map, ray, Convention::cell, tree::Tiles::expanded,

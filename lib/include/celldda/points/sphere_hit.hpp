@@ -48,6 +48,7 @@
 #include "celldda/exact/expansion.hpp"
 #include "celldda/exact/filtered_value.hpp"
 #include "celldda/exact/ieee.hpp"
+#include "celldda/points/box_reject.hpp"
 #include "celldda/ray.hpp"
 
 namespace celldda::points {
@@ -94,6 +95,7 @@ struct SphereCounts {
   std::uint64_t rounding_searches = 0;  ///< ... of which the estimate's neighbourhood missed (bisection)
   std::uint64_t orders = 0;             ///< entry times compared
   std::uint64_t order_algebraic = 0;    ///< ... of which equal rounded times needed the exact order
+  std::uint64_t box_rejections = 0;     ///< balls whose bounding box the segment surely misses
 
   SphereCounts& operator+=(const SphereCounts& o) {
     sign_tests += o.sign_tests;
@@ -102,6 +104,7 @@ struct SphereCounts {
     rounding_searches += o.rounding_searches;
     orders += o.orders;
     order_algebraic += o.order_algebraic;
+    box_rejections += o.box_rejections;
     return *this;
   }
 };
@@ -384,12 +387,17 @@ CELLDDA_COLD inline int compare_roots(const Query& qa, const Query& qb, SphereCo
 
 /// Whether the closed ball meets the ray's points for t in [t0, t1] (tangent rays meet it),
 /// and if so where it enters: t0 when the ray starts inside, else RN(r1) (correctly rounded,
-/// ties to even). The decisions are exact; `counts` (optional) records their paths.
+/// ties to even). The decisions are exact; `counts` (optional) records their paths. A ball
+/// whose bounding box the segment surely misses (box_reject.hpp) is refused first, in double.
 inline SphereEntry sphere_entry(const Ray<double>& ray, const Sphere& sphere,
                                 SphereCounts* counts = nullptr) {
   SphereEntry entry;
   entry.error = check_sphere_query(ray, sphere);
   if (entry.error != SphereError::none) return entry;
+  if (box_surely_missed(ray, sphere.center, sphere.radius)) {  // most balls a walk tests
+    if (counts) ++counts->box_rejections;
+    return entry;
+  }
   const detail::Query q{ray, sphere};
   if (detail::excess_sign(q, ray.t0, 0, counts) <= 0) {
     entry.hit = entry.inside_at_t0 = true;

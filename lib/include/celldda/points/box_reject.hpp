@@ -1,0 +1,53 @@
+// A quick sufficient test that a ball misses a ray's segment: the segment misses the ball's
+// bounding box, decided in plain double with enclosing error bounds (the slab method of Kay and
+// Kajiya, 1986, with each slab's time interval widened by its rounding bound). It never
+// rejects a ball the segment meets; what it cannot reject goes to sphere_entry's exact path.
+//
+// For an axis with d_a != 0, the segment is inside the slab [c_a - r, c_a + r] for t between
+// (c_a - r - o_a) / d_a and (c_a + r - o_a) / d_a. Each is computed as fl(fl(fl(c_a -+ r) - o_a)
+// / d_a). With u = 2^-53 and M_a = |c_a| + r + |o_a|, the two subtractions err by at most
+// u (|c_a| + r) + u ((1 + u)(|c_a| + r) + |o_a|) <= (2u + u^2) M_a, and the division adds at
+// most u (M_a + that) / |d_a|, so each endpoint is within (3u + 3u^2 + u^3) M_a / |d_a| <
+// 4u M_a / |d_a| of the exact one. The widened endpoint fl(e -+ w) rounds once more, by at most
+// u (|e| + w) with |e| <= (1 + 4u) M_a / |d_a|, so a widening w >= 5u M_a / |d_a| + u w keeps
+// the exact endpoint inside. The widening used, w = fl(fl(M_a 2^-50) / |d_a|) with M_a summed in
+// double, is at least (1 - u)^4 8u M_a / |d_a|, which is more. No step underflows or
+// overflows in sphere_hit.hpp's domain: every input is 0 or of magnitude in [2^-60, 2^60], so
+// every nonzero sum is a multiple of 2^-112 below 2^62, M_a 2^-50 >= 2^-110, and a quotient
+// lies in [2^-172, 2^122].
+// For an axis with d_a == 0, the segment stays at o_a: it misses the slab when |o_a - c_a| > r.
+// g = fl(|o_a - c_a|) is at most (1 + u) |o_a - c_a|, so fl(g (1 - 2^-52)) <= g (1 - 2^-52)(1 + u)
+// <= (1 - u) g <= |o_a - c_a|, and fl(g (1 - 2^-52)) > r proves the miss.
+// The widened intervals enclose the exact ones, so an empty intersection of them and [t0, t1]
+// (compared exactly, as doubles) proves the exact intersection empty.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "celldda/ray.hpp"
+
+namespace celldda::points {
+
+/// True only when the segment o + t d, t in [t0, t1], surely misses the closed ball: its
+/// bounding box is missed even after widening every rounded bound (the header's derivation).
+/// False says nothing. The inputs must be in sphere_hit.hpp's domain.
+inline bool box_surely_missed(const Ray<double>& ray, const std::array<double, 3>& center,
+                              double radius) {
+  double t_lo = ray.t0, t_hi = ray.t1;
+  for (int a = 0; a < 3; ++a) {
+    const double o = ray.origin[a], d = ray.direction[a], c = center[a], r = radius;
+    if (d == 0) {
+      if (std::fabs(o - c) * (1 - 0x1p-52) > r) return true;
+      continue;
+    }
+    const double widening = (std::fabs(c) + r + std::fabs(o)) * 0x1p-50 / std::fabs(d);
+    const double enter = (c - r - o) / d, leave = (c + r - o) / d;
+    t_lo = std::max(t_lo, std::min(enter, leave) - widening);
+    t_hi = std::min(t_hi, std::max(enter, leave) + widening);
+  }
+  return t_lo > t_hi;
+}
+
+}  // namespace celldda::points

@@ -1,0 +1,110 @@
+// box_reject.hpp: the quick bounding-box refusal never refuses a ball the segment meets (every
+// refusal checked against the CORE reference, on near misses built to graze the box and the
+// ball), does refuse the clear misses a walk tests most, and leaves boxes the segment meets to
+// the exact path.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <random>
+
+#include "celldda/points/box_reject.hpp"
+#include "celldda/points/sphere_hit.hpp"
+#include "celldda_oracle_points/sphere_reference.hpp"
+
+namespace celldda::points {
+namespace {
+
+Ray<double> ray_of(std::array<double, 3> o, std::array<double, 3> d, double t0, double t1) {
+  Ray<double> ray;
+  ray.origin = o;
+  ray.direction = d;
+  ray.t0 = t0;
+  ray.t1 = t1;
+  return ray;
+}
+
+TEST(BoxReject, LeavesEveryBoxTheSegmentMeetsToTheExactPath) {
+  const std::array<double, 3> c{1, 1, 1};
+  // Tangent to the ball where it touches its box's face x = 2: meets the box, hits the ball.
+  EXPECT_FALSE(box_surely_missed(ray_of({2, 1, -5}, {0, 0, 1}, 0, 10), c, 1));
+  // Through the box's corner region, missing the ball: the box is met, so no refusal.
+  EXPECT_FALSE(box_surely_missed(ray_of({1.9, 1.9, -5}, {0, 0, 1}, 0, 10), c, 1));
+  // Ending exactly on the box's face.
+  EXPECT_FALSE(box_surely_missed(ray_of({-3, 1, 1}, {1, 0, 0}, 0, 3), c, 1));
+}
+
+TEST(BoxReject, RefusesClearMisses) {
+  const std::array<double, 3> c{1, 1, 1};
+  EXPECT_TRUE(box_surely_missed(ray_of({2.5, 1, -5}, {0, 0, 1}, 0, 10), c, 1));  // d_x = 0, beside
+  EXPECT_TRUE(box_surely_missed(ray_of({-9, 9, 1}, {1, 0, 0}, 0, 20), c, 1));     // above the slab
+  EXPECT_TRUE(box_surely_missed(ray_of({-9, 1, 1}, {1, 0, 0}, 0, 7), c, 1));      // ends before it
+  EXPECT_TRUE(box_surely_missed(ray_of({5, 1, 1}, {1, 0, 0}, 0, 7), c, 1));       // starts after it
+  // Just beyond the face x = 2 by a few ulps at a small scale: still refused.
+  EXPECT_TRUE(box_surely_missed(ray_of({std::nextafter(2.0, 3.0) + 0x1p-40, 1, -5}, {0, 0, 1}, 0, 10), c, 1));
+}
+
+// Rays that graze a ball's box or surface: aimed at a point of the box's surface moved by a
+// tiny amount in or out, at coordinates from 2^-30 to 2^40.
+TEST(BoxReject, NeverRefusesABallTheSegmentMeets) {
+  const std::uint64_t seed = 20261217;
+  std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  std::uniform_int_distribution<int> exponent(-30, 40), nudge_exponent(-50, -10);
+  std::uint64_t refused = 0, refused_checked = 0, met = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const double scale = std::ldexp(1.0, exponent(random));
+    Sphere ball{{unit(random) * scale, unit(random) * scale, unit(random) * scale}, (1 + unit(random)) * scale / 4};
+    std::array<double, 3> target{};
+    const int face = static_cast<int>(random() % 3);
+    for (int a = 0; a < 3; ++a) target[a] = ball.center[a] + unit(random) * ball.radius;
+    const double nudge = std::ldexp(unit(random), nudge_exponent(random)) * scale;
+    target[face] = ball.center[face] + (random() % 2 ? 1 : -1) * ball.radius + nudge;
+    Ray<double> ray;
+    for (int a = 0; a < 3; ++a) {
+      ray.origin[a] = target[a] + unit(random) * 4 * scale;
+      ray.direction[a] = target[a] - ray.origin[a];
+    }
+    if (random() % 4 == 0) {  // an axis-parallel ray: d = 0 on two axes
+      const int along = static_cast<int>(random() % 3);
+      for (int a = 0; a < 3; ++a)
+        if (a != along) {
+          ray.origin[a] = target[a];
+          ray.direction[a] = 0;
+        }
+      if (ray.direction[along] == 0) ray.direction[along] = scale;
+    }
+    ray.t0 = 0;
+    ray.t1 = random() % 3 ? 2 : 1;
+    if (check_sphere_query(ray, ball) != SphereError::none) continue;
+    const bool meets = oracle::points::ball_meets_segment(ray, oracle::points::Ball{ball.center, ball.radius});
+    met += meets;
+    if (box_surely_missed(ray, ball.center, ball.radius)) {
+      ++refused;
+      ASSERT_FALSE(meets) << "query " << i << " refused a ball the segment meets";
+      ++refused_checked;
+    }
+  }
+  std::printf("%llu refused, %llu of the balls met\n", static_cast<unsigned long long>(refused),
+              static_cast<unsigned long long>(met));
+  EXPECT_GT(refused, 1000u);  // the grazing misses include refusable ones
+  EXPECT_GT(met, 1000u);      // and enough hits to be refused wrongly
+  EXPECT_EQ(refused_checked, refused);
+}
+
+TEST(BoxReject, SphereEntryCountsItsRefusals) {
+  SphereCounts counts;
+  const SphereEntry far = sphere_entry(ray_of({-9, 9, 1}, {1, 0, 0}, 0, 20), Sphere{{1, 1, 1}, 1}, &counts);
+  EXPECT_FALSE(far.hit);
+  EXPECT_EQ(counts.box_rejections, 1u);
+  EXPECT_EQ(counts.sign_tests, 0u);  // the exact path never ran
+  const SphereEntry corner = sphere_entry(ray_of({1.9, 1.9, -5}, {0, 0, 1}, 0, 10), Sphere{{1, 1, 1}, 1}, &counts);
+  EXPECT_FALSE(corner.hit);
+  EXPECT_EQ(counts.box_rejections, 1u);
+  EXPECT_GT(counts.sign_tests, 0u);
+}
+
+}  // namespace
+}  // namespace celldda::points
