@@ -341,10 +341,8 @@ int run_grid_trace(int argc, char** argv) {
   if (stop >= 0) return stop;
   // Everything that can fail before the first ray fails here, before any output.
   std::vector<std::unique_ptr<LineReader>> readers;
-  for (const std::string& path : options.inputs) {
-    readers.push_back(std::make_unique<LineReader>(path));
-    if (!readers.back()->ok()) return bad_arguments("cannot open " + path);
-  }
+  std::string unopened;
+  if (!open_inputs(options.inputs, readers, unopened)) return bad_arguments("cannot open " + unopened);
   LoadedGrid grid;
   std::string error;
   if (!load_grid(options.grid_path, options.grid_name, grid, error)) return fail(error);

@@ -170,10 +170,8 @@ int run_hit(int argc, char** argv) {
   const int stop = parse_arguments(argc, argv, options);
   if (stop >= 0) return stop;
   std::vector<std::unique_ptr<LineReader>> readers;
-  for (const std::string& path : options.inputs) {
-    readers.push_back(std::make_unique<LineReader>(path));
-    if (!readers.back()->ok()) return bad_arguments("cannot open " + path);
-  }
+  std::string unopened;
+  if (!open_inputs(options.inputs, readers, unopened)) return bad_arguments("cannot open " + unopened);
   PointFile points;
   std::string error;
   if (!read_point_file(options.points_path, options.has_radius, options.radius, points, error))

@@ -18,6 +18,20 @@ namespace celldda::tool {
 /// blank and comment lines are skipped and not counted. answer returns whether the ray was
 /// answered whole. Standard output is buffered and flushed at the end. Returns the exit status:
 /// 0 when every line was answered whole, 1 otherwise.
+/// Opens every input of `paths` in order ("-" is standard input) into `readers`; false, with
+/// `unopened` naming it, at the first that cannot be opened.
+inline bool open_inputs(const std::vector<std::string>& paths, std::vector<std::unique_ptr<LineReader>>& readers,
+                        std::string& unopened) {
+  for (const std::string& path : paths) {
+    readers.push_back(std::make_unique<LineReader>(path));
+    if (!readers.back()->ok()) {
+      unopened = path;
+      return false;
+    }
+  }
+  return true;
+}
+
 template <class Answer>
 int answer_input_rays(std::vector<std::unique_ptr<LineReader>>& readers, text::Precision precision,
                       Answer&& answer) {

@@ -200,10 +200,8 @@ int run_trace(int argc, char** argv) {
   if (stop >= 0) return stop;
   // Every input is opened before the first ray is read, so a bad path loses no output.
   std::vector<std::unique_ptr<LineReader>> readers;
-  for (const std::string& path : options.inputs) {
-    readers.push_back(std::make_unique<LineReader>(path));
-    if (!readers.back()->ok()) return bad_arguments("cannot open ", path.c_str());
-  }
+  std::string unopened;
+  if (!open_inputs(options.inputs, readers, unopened)) return bad_arguments("cannot open ", unopened.c_str());
   return answer_input_rays(readers, options.precision,
                            [&](const auto& ray, std::uint64_t n) { return trace_ray(options, n, ray); });
 }

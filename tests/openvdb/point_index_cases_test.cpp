@@ -13,18 +13,13 @@
 
 #include "celldda/points/point_hits.hpp"
 #include "celldda_openvdb/point_index_hits.hpp"
+#include "support/point_list.hpp"
 #include "celldda_oracle_points/sphere_reference.hpp"
 
 namespace celldda::vdb {
 namespace {
 
-struct PointList {
-  using PosType = ::openvdb::Vec3R;
-  using value_type = ::openvdb::Vec3R;
-  std::vector<::openvdb::Vec3R> positions;
-  std::size_t size() const { return positions.size(); }
-  void getPos(std::size_t n, ::openvdb::Vec3R& xyz) const { xyz = positions[n]; }
-};
+using testing::PointList;
 
 // A point set with its grid and spheres, voxel size 1 unless given.
 struct Fixture {
@@ -42,21 +37,12 @@ struct Fixture {
   }
 };
 
-Ray<double> ray_of(std::array<double, 3> o, std::array<double, 3> d, double t0, double t1) {
-  Ray<double> ray;
-  ray.origin = o;
-  ray.direction = d;
-  ray.t0 = t0;
-  ray.t1 = t1;
-  return ray;
-}
-
 TEST(PointIndexCases, ABallReachingIntoTheNextCellIsHit) {
   // The ball of radius 0.4 at x = 0.45 lies in cell 0 and reaches x = 0.85; the ray at x = 0.8
   // passes only cells with i = 1 (the seed's figure: a node DDA on cell 1's points clips it).
   Fixture f({{0.45, 0, 0}}, PointRadii{0.4});
   ASSERT_EQ(f.spheres->error(), PointSetError::none);
-  const Ray<double> ray = ray_of({0.8, -5, 0}, {0, 1, 0}, 0, 10);
+  const Ray<double> ray{{0.8, -5, 0}, {0, 1, 0}, 0, 10};
   const std::optional<points::PointHit> hit = points::first_hit(f.spheres->scene(), ray);
   ASSERT_TRUE(hit);
   EXPECT_EQ(hit->id, 0u);
@@ -66,7 +52,7 @@ TEST(PointIndexCases, ABallReachingIntoTheNextCellIsHit) {
 
 TEST(PointIndexCases, EqualEntryTimesGoToTheSmallerIndex) {
   Fixture f({{3, 0.25, 0}, {-2, 0, 0}, {3, 0.25, 0}, {3, -0.25, 0}}, PointRadii{0.5});
-  const Ray<double> ray = ray_of({0, 0, 0}, {1, 0, 0}, 0, 10);
+  const Ray<double> ray{{0, 0, 0}, {1, 0, 0}, 0, 10};
   // Points 0, 2 and 3 are entered at the same time, 3 - sqrt(0.1875); point 1 lies behind.
   const std::optional<points::PointHit> hit = points::first_hit(f.spheres->scene(), ray);
   ASSERT_TRUE(hit);
@@ -81,7 +67,7 @@ TEST(PointIndexCases, EqualEntryTimesGoToTheSmallerIndex) {
 
 TEST(PointIndexCases, ARayStartingInsideHitsAtT0) {
   Fixture f({{1, 1, 1}}, PointRadii{0.75});
-  const Ray<double> ray = ray_of({1.5, 1, 1}, {0, 0, -1}, 0.125, 10);
+  const Ray<double> ray{{1.5, 1, 1}, {0, 0, -1}, 0.125, 10};
   const std::optional<points::PointHit> hit = points::first_hit(f.spheres->scene(), ray);
   ASSERT_TRUE(hit);
   EXPECT_TRUE(hit->inside_at_t0);
@@ -91,19 +77,19 @@ TEST(PointIndexCases, ARayStartingInsideHitsAtT0) {
 
 TEST(PointIndexCases, ATangentRayHitsAtItsOnePoint) {
   Fixture f({{0, 1, 0}}, PointRadii{1});
-  const Ray<double> ray = ray_of({-5, 0, 0}, {1, 0, 0}, 0, 10);
+  const Ray<double> ray{{-5, 0, 0}, {1, 0, 0}, 0, 10};
   const std::optional<points::PointHit> hit = points::first_hit(f.spheres->scene(), ray);
   ASSERT_TRUE(hit);
   EXPECT_EQ(hit->t, 5);
   EXPECT_EQ(hit->position, (std::array<double, 3>{0, 0, 0}));
   EXPECT_EQ(hit->normal, (std::array<double, 3>{0, -1, 0}));
   // 2^-40 below the tangent the ray misses.
-  EXPECT_FALSE(points::first_hit(f.spheres->scene(), ray_of({-5, -0x1p-40, 0}, {1, 0, 0}, 0, 10)));
+  EXPECT_FALSE(points::first_hit(f.spheres->scene(), Ray<double>{{-5, -0x1p-40, 0}, {1, 0, 0}, 0, 10}));
 }
 
 TEST(PointIndexCases, AZeroRadiusPointOnTheRayIsHit) {
   Fixture f({{2, 0.5, 0.5}}, PointRadii{0});
-  const Ray<double> ray = ray_of({0, 0.5, 0.5}, {1, 0, 0}, 0, 10);
+  const Ray<double> ray{{0, 0.5, 0.5}, {1, 0, 0}, 0, 10};
   const std::optional<points::PointHit> hit = points::first_hit(f.spheres->scene(), ray);
   ASSERT_TRUE(hit);
   EXPECT_EQ(hit->t, 2);
@@ -119,14 +105,14 @@ TEST(PointIndexCases, PerPointRadiiGrowTheReachByTheLargest) {
   EXPECT_EQ(spheres.reach(), (std::array<std::int64_t, 3>{3, 3, 3}));
   // The ray passes 2.25 voxels beside point 1: only its large ball reaches it.
   const std::optional<points::PointHit> hit =
-      points::first_hit(spheres.scene(), ray_of({-3, 2.25, 0}, {1, 0, 0}, 0, 20));
+      points::first_hit(spheres.scene(), Ray<double>{{-3, 2.25, 0}, {1, 0, 0}, 0, 20});
   ASSERT_TRUE(hit);
   EXPECT_EQ(hit->id, 1u);
 }
 
 TEST(PointIndexCases, SinksStopAndAnyHitStopsAtTheFirstFound) {
   Fixture f({{1, 0, 0}, {2, 0, 0}, {3, 0, 0}}, PointRadii{0.25});
-  const Ray<double> ray = ray_of({0, 0, 0}, {1, 0, 0}, 0, 10);
+  const Ray<double> ray{{0, 0, 0}, {1, 0, 0}, 0, 10};
   int reported = 0;
   const points::PointQueryStatus status =
       points::for_each_hit(f.spheres->scene(), ray, [&](const points::PointHit&) {
@@ -146,7 +132,7 @@ TEST(PointIndexCases, AnEmptySetHasNoHits) {
   Fixture f({}, PointRadii{1});
   ASSERT_EQ(f.spheres->error(), PointSetError::none);
   points::PointQueryStatus status;
-  EXPECT_FALSE(points::first_hit(f.spheres->scene(), ray_of({0, 0, 0}, {1, 1, 1}, 0, 100), &status));
+  EXPECT_FALSE(points::first_hit(f.spheres->scene(), Ray<double>{{0, 0, 0}, {1, 1, 1}, 0, 100}, &status));
   EXPECT_TRUE(status.ok());
   EXPECT_EQ(status.points_tested, 0u);
 }
@@ -155,11 +141,11 @@ TEST(PointIndexCases, RaysOutsideTheDomainAreRefused) {
   Fixture f({{1, 0, 0}}, PointRadii{0.5});
   points::PointQueryStatus status;
   EXPECT_FALSE(points::first_hit(f.spheres->scene(),
-                                 ray_of({0, 0, 0}, {1, 0, 0}, 0, INFINITY), &status));
+                                 Ray<double>{{0, 0, 0}, {1, 0, 0}, 0, INFINITY}, &status));
   EXPECT_EQ(status.ray_error, points::SphereError::non_finite);
-  EXPECT_FALSE(points::any_hit(f.spheres->scene(), ray_of({0, 0, 0}, {0, 0, 0}, 0, 1), &status));
+  EXPECT_FALSE(points::any_hit(f.spheres->scene(), Ray<double>{{0, 0, 0}, {0, 0, 0}, 0, 1}, &status));
   EXPECT_EQ(status.ray_error, points::SphereError::zero_direction);
-  EXPECT_FALSE(points::for_each_hit(f.spheres->scene(), ray_of({0, 0, 0}, {1, 0, 0}, 2, 1),
+  EXPECT_FALSE(points::for_each_hit(f.spheres->scene(), Ray<double>{{0, 0, 0}, {1, 0, 0}, 2, 1},
                                     [](const points::PointHit&) { return true; })
                    .ok());
 }

@@ -18,19 +18,13 @@
 
 #include "celldda/points/point_hits.hpp"
 #include "celldda_openvdb/point_index_hits.hpp"
+#include "support/point_list.hpp"
 #include "support/point_hits_check.hpp"
 
 namespace celldda::vdb {
 namespace {
 
-// OpenVDB's PointArray concept over world positions.
-struct PointList {
-  using PosType = ::openvdb::Vec3R;
-  using value_type = ::openvdb::Vec3R;
-  std::vector<::openvdb::Vec3R> positions;
-  std::size_t size() const { return positions.size(); }
-  void getPos(std::size_t n, ::openvdb::Vec3R& xyz) const { xyz = positions[n]; }
-};
+using testing::PointList;
 
 using Spheres = PointIndexSpheres<PointList>;
 

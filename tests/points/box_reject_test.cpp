@@ -16,33 +16,24 @@
 namespace celldda::points {
 namespace {
 
-Ray<double> ray_of(std::array<double, 3> o, std::array<double, 3> d, double t0, double t1) {
-  Ray<double> ray;
-  ray.origin = o;
-  ray.direction = d;
-  ray.t0 = t0;
-  ray.t1 = t1;
-  return ray;
-}
-
 TEST(BoxReject, LeavesEveryBoxTheSegmentMeetsToTheExactPath) {
   const std::array<double, 3> c{1, 1, 1};
   // Tangent to the ball where it touches its box's face x = 2: meets the box, hits the ball.
-  EXPECT_FALSE(box_surely_missed(ray_of({2, 1, -5}, {0, 0, 1}, 0, 10), c, 1));
+  EXPECT_FALSE(box_surely_missed(Ray<double>{{2, 1, -5}, {0, 0, 1}, 0, 10}, c, 1));
   // Through the box's corner region, missing the ball: the box is met, so no refusal.
-  EXPECT_FALSE(box_surely_missed(ray_of({1.9, 1.9, -5}, {0, 0, 1}, 0, 10), c, 1));
+  EXPECT_FALSE(box_surely_missed(Ray<double>{{1.9, 1.9, -5}, {0, 0, 1}, 0, 10}, c, 1));
   // Ending exactly on the box's face.
-  EXPECT_FALSE(box_surely_missed(ray_of({-3, 1, 1}, {1, 0, 0}, 0, 3), c, 1));
+  EXPECT_FALSE(box_surely_missed(Ray<double>{{-3, 1, 1}, {1, 0, 0}, 0, 3}, c, 1));
 }
 
 TEST(BoxReject, RefusesClearMisses) {
   const std::array<double, 3> c{1, 1, 1};
-  EXPECT_TRUE(box_surely_missed(ray_of({2.5, 1, -5}, {0, 0, 1}, 0, 10), c, 1));  // d_x = 0, beside
-  EXPECT_TRUE(box_surely_missed(ray_of({-9, 9, 1}, {1, 0, 0}, 0, 20), c, 1));     // above the slab
-  EXPECT_TRUE(box_surely_missed(ray_of({-9, 1, 1}, {1, 0, 0}, 0, 7), c, 1));      // ends before it
-  EXPECT_TRUE(box_surely_missed(ray_of({5, 1, 1}, {1, 0, 0}, 0, 7), c, 1));       // starts after it
+  EXPECT_TRUE(box_surely_missed(Ray<double>{{2.5, 1, -5}, {0, 0, 1}, 0, 10}, c, 1));  // d_x = 0, beside
+  EXPECT_TRUE(box_surely_missed(Ray<double>{{-9, 9, 1}, {1, 0, 0}, 0, 20}, c, 1));     // above the slab
+  EXPECT_TRUE(box_surely_missed(Ray<double>{{-9, 1, 1}, {1, 0, 0}, 0, 7}, c, 1));      // ends before it
+  EXPECT_TRUE(box_surely_missed(Ray<double>{{5, 1, 1}, {1, 0, 0}, 0, 7}, c, 1));       // starts after it
   // Just beyond the face x = 2 by a few ulps at a small scale: still refused.
-  EXPECT_TRUE(box_surely_missed(ray_of({std::nextafter(2.0, 3.0) + 0x1p-40, 1, -5}, {0, 0, 1}, 0, 10), c, 1));
+  EXPECT_TRUE(box_surely_missed(Ray<double>{{std::nextafter(2.0, 3.0) + 0x1p-40, 1, -5}, {0, 0, 1}, 0, 10}, c, 1));
 }
 
 // Rays that graze a ball's box or surface: aimed at a point of the box's surface moved by a
@@ -96,11 +87,11 @@ TEST(BoxReject, NeverRefusesABallTheSegmentMeets) {
 
 TEST(BoxReject, SphereEntryCountsItsRefusals) {
   SphereCounts counts;
-  const SphereEntry far = sphere_entry(ray_of({-9, 9, 1}, {1, 0, 0}, 0, 20), Sphere{{1, 1, 1}, 1}, &counts);
+  const SphereEntry far = sphere_entry(Ray<double>{{-9, 9, 1}, {1, 0, 0}, 0, 20}, Sphere{{1, 1, 1}, 1}, &counts);
   EXPECT_FALSE(far.hit);
   EXPECT_EQ(counts.box_rejections, 1u);
   EXPECT_EQ(counts.sign_tests, 0u);  // the exact path never ran
-  const SphereEntry corner = sphere_entry(ray_of({1.9, 1.9, -5}, {0, 0, 1}, 0, 10), Sphere{{1, 1, 1}, 1}, &counts);
+  const SphereEntry corner = sphere_entry(Ray<double>{{1.9, 1.9, -5}, {0, 0, 1}, 0, 10}, Sphere{{1, 1, 1}, 1}, &counts);
   EXPECT_FALSE(corner.hit);
   EXPECT_EQ(counts.box_rejections, 1u);
   EXPECT_GT(counts.sign_tests, 0u);

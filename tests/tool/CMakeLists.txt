@@ -17,6 +17,22 @@ function(tool_test name exit_status)
     COMMAND ${CMAKE_COMMAND} ${definitions} -P ${PROJECT_SOURCE_DIR}/cmake/check_tool_run.cmake)
 endfunction()
 
+# tool_refusals(<prefix> <fixture or ""> <refusal...>): each refusal "name|message|arguments
+# separated by ^" must exit 2 with its message on stderr and nothing on stdout.
+function(tool_refusals prefix fixture)
+  foreach(refusal IN LISTS ARGN)
+    string(REPLACE "|" ";" fields "${refusal}")
+    list(GET fields 0 name)
+    list(GET fields 1 message)
+    list(GET fields 2 command)
+    string(REPLACE "^" ";" command "${command}")
+    tool_test(${prefix}.${name} 2 ARGS ${command} MATCH "${message}" EXPECTED ${here}/grid/empty.txt)
+    if(fixture)
+      set_tests_properties(tool.${prefix}.${name} PROPERTIES FIXTURES_REQUIRED ${fixture})
+    endif()
+  endforeach()
+endfunction()
+
 foreach(convention cell node)
   foreach(precision double float)
     tool_test(contract.${convention}.${precision} 0
@@ -141,15 +157,7 @@ if(TARGET celldda_scenes AND TARGET celldda_oracle_trees)
     "scene_negative_voxel|the voxel size must be positive|scene^--kind^fog^--voxel-size^-1^-o^${scenes}/x.vdb"
     "scene_unwritable|cannot write /no-such-dir/x\\.vdb|scene^--kind^fog^--size^2^-o^/no-such-dir/x.vdb"
     "scene_unwritable.nvdb|cannot write /no-such-dir/x\\.nvdb|scene^--kind^fog^--size^2^--nanovdb^-o^/no-such-dir/x.nvdb")
-  foreach(refusal IN LISTS refusals)
-    string(REPLACE "|" ";" fields "${refusal}")
-    list(GET fields 0 name)
-    list(GET fields 1 message)
-    list(GET fields 2 command)
-    string(REPLACE "^" ";" command "${command}")
-    tool_test(grid_refuses.${name} 2 ARGS ${command} MATCH "${message}" EXPECTED ${grid_dir}/empty.txt)
-    set_tests_properties(tool.grid_refuses.${name} PROPERTIES FIXTURES_REQUIRED grid_scenes)
-  endforeach()
+  tool_refusals(grid_refuses grid_scenes ${refusals})
   tool_test(scene_help 0 ARGS scene --help
     MATCH "sphere-points.*point-clusters.*fog.*near-empty.*level-set-sphere.*--nanovdb.*--seed.*--voxel-size.*--translate")
   tool_test(grid_trace_help 0 ARGS trace --help
@@ -182,14 +190,7 @@ if(TARGET celldda_scenes)
     "two_queries|give one of --all, --any|hit^${hit}/rays.txt^--points^${hit}/points.txt^--radius^1^--all^--any"
     "grid|--grid is not supported yet|hit^--grid^x.vdb"
     "missing_rays|cannot open no-such-rays\\.txt|hit^--points^${hit}/points.txt^--radius^1^no-such-rays.txt")
-  foreach(refusal IN LISTS hit_refusals)
-    string(REPLACE "|" ";" fields "${refusal}")
-    list(GET fields 0 name)
-    list(GET fields 1 message)
-    list(GET fields 2 command)
-    string(REPLACE "^" ";" command "${command}")
-    tool_test(hit_refuses.${name} 2 ARGS ${command} MATCH "${message}" EXPECTED ${here}/grid/empty.txt)
-  endforeach()
+  tool_refusals(hit_refuses "" ${hit_refusals})
   tool_test(hit_help 0 ARGS hit --help MATCH "--points FILE.*--radius.*--voxel-size.*--all.*--any")
 endif()
 
