@@ -191,15 +191,9 @@ int run_hit(int argc, char** argv) {
   }
   const auto scene = spheres.scene();
   std::vector<points::PointHit> pending;
+  // The rays are read in double; answer_input_rays's float branch, never taken here, would widen.
   return answer_input_rays(readers, text::Precision::float64, [&](const auto& ray, std::uint64_t n) {
-    Ray<double> wide;  // the rays are read in double; a float ray would widen exactly
-    for (int a = 0; a < 3; ++a) {
-      wide.origin[a] = ray.origin[a];
-      wide.direction[a] = ray.direction[a];
-    }
-    wide.t0 = ray.t0;
-    wide.t1 = ray.t1;
-    return answer_ray(scene, options.query, wide, n, pending);
+    return answer_ray(scene, options.query, converted<double>(ray), n, pending);
   });
 }
 

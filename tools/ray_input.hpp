@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "celldda/ray.hpp"
 #include "celldda/trace_text.hpp"
 #include "line_reader.hpp"
 
@@ -18,6 +19,20 @@ namespace celldda::tool {
 /// blank and comment lines are skipped and not counted. answer returns whether the ray was
 /// answered whole. Standard output is buffered and flushed at the end. Returns the exit status:
 /// 0 when every line was answered whole, 1 otherwise.
+/// `ray` in precision To, each number converted by a cast: exact when widening float to double,
+/// rounded to nearest when narrowing.
+template <class To, class From>
+Ray<To> converted(const Ray<From>& ray) {
+  Ray<To> out;
+  for (int a = 0; a < 3; ++a) {
+    out.origin[a] = static_cast<To>(ray.origin[a]);
+    out.direction[a] = static_cast<To>(ray.direction[a]);
+  }
+  out.t0 = static_cast<To>(ray.t0);
+  out.t1 = static_cast<To>(ray.t1);
+  return out;
+}
+
 /// Opens every input of `paths` in order ("-" is standard input) into `readers`; false, with
 /// `unopened` naming it, at the first that cannot be opened.
 inline bool open_inputs(const std::vector<std::string>& paths, std::vector<std::unique_ptr<LineReader>>& readers,

@@ -23,6 +23,7 @@
 #include "celldda_openvdb/point_index_hits.hpp"
 #include "png_file.hpp"
 #include "point_file.hpp"
+#include "ray_input.hpp"
 
 namespace celldda::tool {
 
@@ -108,13 +109,7 @@ PixelHit nearest_in_cell(Cursor& cursor, const Index3& cell, const Ray<double>& 
 // with a hit: the loop a user writes around math::DDA or the recipe.
 template <class T, class Spheres>
 PixelHit first_hit_by_lookup(const Spheres& spheres, const Ray<T>& traced, Grid grid, Mode mode) {
-  Ray<double> ray;
-  for (int a = 0; a < 3; ++a) {
-    ray.origin[a] = traced.origin[a];
-    ray.direction[a] = traced.direction[a];
-  }
-  ray.t0 = traced.t0;
-  ray.t1 = traced.t1;
+  const Ray<double> ray = converted<double>(traced);
   PixelHit found;
   auto cursor = spheres.cursor();
   // trace() has no early exit: once a hit is found, the remaining entries are passed over.
@@ -277,14 +272,7 @@ int run_render_points(int argc, char** argv) {
         } else if (m == 0) {
           hit = first_hit_by_lookup(spheres, ray, Grid{Convention::node, 0}, Mode::exact);
         } else {
-          Ray<float> single;
-          for (int a = 0; a < 3; ++a) {
-            single.origin[a] = static_cast<float>(ray.origin[a]);
-            single.direction[a] = static_cast<float>(ray.direction[a]);
-          }
-          single.t0 = static_cast<float>(ray.t0);
-          single.t1 = static_cast<float>(ray.t1);
-          hit = first_hit_by_lookup(spheres, single, Grid{Convention::cell, 0}, Mode::seed);
+          hit = first_hit_by_lookup(spheres, converted<float>(ray), Grid{Convention::cell, 0}, Mode::seed);
         }
       }
       if (show_progress) {
