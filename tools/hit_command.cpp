@@ -10,11 +10,14 @@
 #include <vector>
 
 #include <openvdb/openvdb.h>
+#include <openvdb/points/PointDataGrid.h>
 #include <openvdb/tools/PointIndexGrid.h>
 
 #include "celldda/points/point_hits.hpp"
 #include "celldda/trace_text.hpp"
+#include "celldda_openvdb/point_data_hits.hpp"
 #include "celldda_openvdb/point_index_hits.hpp"
+#include "grid_file.hpp"
 #include "line_reader.hpp"
 #include "point_file.hpp"
 #include "ray_input.hpp"
@@ -25,11 +28,18 @@ namespace {
 
 const char* const hit_usage =
     "usage: celldda hit --points FILE [--radius R] [--voxel-size V] [--all | --any] [file...]\n"
+    "       celldda hit --grid FILE [--grid-name NAME] (--radius R | --radius-attribute NAME)\n"
+    "                   [--all | --any] [file...]\n"
     "\n"
-    "Intersects rays with points, each point a ball (contract section 13). FILE holds one\n"
-    "point a line, 'x y z [radius]' in world coordinates (any strtod syntax; blank and '#'\n"
-    "lines skipped); point n is the n-th point line. A line without a radius takes --radius.\n"
-    "The points are bucketed in a PointIndexGrid of voxel size V (default 1), cell-centred.\n"
+    "Intersects rays with points, each point a ball (contract section 13).\n"
+    "--points: FILE holds one point a line, 'x y z [radius]' in world coordinates (any strtod\n"
+    "syntax; blank and '#' lines skipped); point n is the n-th point line. A line without a\n"
+    "radius takes --radius. The points are bucketed in a PointIndexGrid of voxel size V\n"
+    "(default 1), cell-centred.\n"
+    "--grid: the PointDataGrid of an OpenVDB file (the only grid, or --grid-name's): each\n"
+    "point at its exact position (its voxel plus its decoded \"P\", through the grid's map),\n"
+    "of radius R or of its float attribute NAME (e.g. pscale); point n is the n-th in the\n"
+    "grid's order (leaves in tree order, each leaf's points in order).\n"
     "Rays, one a line 'ox oy oz dx dy dz t0 t1' in world coordinates (t0, t1 finite), come\n"
     "from the files or standard input ('-' or no file). For ray n it prints:\n"
     "  (default)  the first hit, the ball entered first (ties: the smaller index):\n"
@@ -39,12 +49,16 @@ const char* const hit_usage =
     "  --any      one hit, the first found (a shadow ray's question), or 'miss n'\n"
     "or 'error n <reason>'. Every decision is exact and t is correctly rounded.\n"
     "Exit status: 0 every ray answered, 1 any ray rejected or unreadable, 2 bad arguments or\n"
-    "a points file that cannot be read or traced (nothing is printed on standard output).\n";
+    "a points file or grid that cannot be read or traced (nothing is printed on standard\n"
+    "output).\n";
 
 enum class HitQuery { first, all, any };
 
 struct HitOptions {
   std::string points_path;
+  std::string grid_path;
+  std::string grid_name;
+  std::string radius_attribute;
   bool has_radius = false;
   double radius = 0;
   double voxel_size = 1;
@@ -70,7 +84,7 @@ bool parse_double(const std::string& text, double& value) {
 
 // Fills `options`; returns -1 to go on, or the exit status to stop with.
 int parse_arguments(int argc, char** argv, HitOptions& options) {
-  bool only_files = false;
+  bool only_files = false, voxel_size_given = false;
   int queries = 0;
   for (int i = 0; i < argc; ++i) {
     std::string arg = argv[i];
@@ -86,16 +100,14 @@ int parse_arguments(int argc, char** argv, HitOptions& options) {
     } else if (arg == "--all" || arg == "--any") {
       options.query = arg == "--all" ? HitQuery::all : HitQuery::any;
       ++queries;
-    } else if (arg == "--grid") {
-      return fail("--grid is not supported yet: this version hits the points of a --points "
-                  "file only (PointDataGrid files are not traced)");
     } else {
       std::string value;
       const std::size_t equals = arg.find('=');
       if (equals != std::string::npos) {
         value = arg.substr(equals + 1);
         arg.resize(equals);
-      } else if (arg == "--points" || arg == "--radius" || arg == "--voxel-size") {
+      } else if (arg == "--points" || arg == "--radius" || arg == "--voxel-size" || arg == "--grid" ||
+                 arg == "--grid-name" || arg == "--radius-attribute") {
         if (i + 1 == argc) return bad_arguments("missing value for " + arg);
         value = argv[++i];
       } else {
@@ -103,11 +115,19 @@ int parse_arguments(int argc, char** argv, HitOptions& options) {
       }
       if (arg == "--points") {
         options.points_path = value;
+      } else if (arg == "--grid") {
+        options.grid_path = value;
+      } else if (arg == "--grid-name") {
+        options.grid_name = value;
+      } else if (arg == "--radius-attribute") {
+        if (value.empty()) return bad_arguments("--radius-attribute takes an attribute name");
+        options.radius_attribute = value;
       } else if (arg == "--radius") {
         if (!parse_double(value, options.radius) || !(options.radius >= 0) || !std::isfinite(options.radius))
           return bad_arguments("--radius takes a finite number >= 0, not " + value);
         options.has_radius = true;
       } else if (arg == "--voxel-size") {
+        voxel_size_given = true;
         if (!parse_double(value, options.voxel_size) || !(options.voxel_size > 0) ||
             !std::isfinite(options.voxel_size))
           return bad_arguments("--voxel-size takes a finite number > 0, not " + value);
@@ -116,7 +136,15 @@ int parse_arguments(int argc, char** argv, HitOptions& options) {
       }
     }
   }
-  if (options.points_path.empty()) return bad_arguments("--points takes a file name");
+  if (options.points_path.empty() == options.grid_path.empty())
+    return bad_arguments("give one of --points FILE, --grid FILE");
+  if (!options.grid_path.empty()) {
+    if (options.has_radius == !options.radius_attribute.empty())
+      return bad_arguments("--grid takes one of --radius R, --radius-attribute NAME");
+    if (voxel_size_given) return bad_arguments("--voxel-size is for --points: a grid has its own map");
+  } else if (!options.grid_name.empty() || !options.radius_attribute.empty()) {
+    return bad_arguments("--grid-name and --radius-attribute are for --grid");
+  }
   if (queries > 1) return bad_arguments("give one of --all, --any");
   if (options.inputs.empty()) options.inputs.push_back("-");
   return -1;
@@ -163,6 +191,54 @@ bool answer_ray(const Scene& scene, HitQuery query, const Ray<double>& ray, std:
   return false;
 }
 
+// Why a point set was refused, in words.
+template <class Spheres>
+std::string refusal_of(const Spheres& spheres) {
+  return spheres.error() == vdb::PointSetError::map_not_axis_aligned ? world::describe(spheres.map_error())
+                                                                     : vdb::describe(spheres.error());
+}
+
+template <class Scene>
+int answer_every_ray(std::vector<std::unique_ptr<LineReader>>& readers, const Scene& scene, HitQuery query) {
+  std::vector<points::PointHit> pending;
+  // The rays are read in double; answer_input_rays's float branch, never taken here, would widen.
+  return answer_input_rays(readers, text::Precision::float64, [&](const auto& ray, std::uint64_t n) {
+    return answer_ray(scene, query, converted<double>(ray), n, pending);
+  });
+}
+
+int hit_points_file(const HitOptions& options, std::vector<std::unique_ptr<LineReader>>& readers) {
+  PointFile points;
+  std::string error;
+  if (!read_point_file(options.points_path, options.has_radius, options.radius, points, error))
+    return fail(error);
+  const ::openvdb::math::Transform::Ptr transform =
+      ::openvdb::math::Transform::createLinearTransform(options.voxel_size);
+  const auto grid =
+      ::openvdb::tools::createPointIndexGrid<::openvdb::tools::PointIndexGrid>(points, *transform);
+  const vdb::PointRadii radii{options.radius, points.radii.empty() ? nullptr : &points.radii};
+  const vdb::PointIndexSpheres<PointFile> spheres(*grid, points, radii);
+  if (spheres.error() != vdb::PointSetError::none) return fail(options.points_path + ": " + refusal_of(spheres));
+  return answer_every_ray(readers, spheres.scene(), options.query);
+}
+
+int hit_grid_file(const HitOptions& options, std::vector<std::unique_ptr<LineReader>>& readers) {
+  LoadedGrid loaded;
+  std::string error;
+  if (!load_grid(options.grid_path, options.grid_name, loaded, error)) return fail(error);
+  const auto grid = loaded.openvdb_grid ? ::openvdb::GridBase::grid<::openvdb::points::PointDataGrid>(loaded.openvdb_grid)
+                                        : nullptr;
+  if (!grid) {
+    const std::string type = loaded.openvdb_grid ? loaded.openvdb_grid->type() : "a NanoVDB grid";
+    return fail(options.grid_path + ": the grid '" + loaded.name + "' is " + type +
+                ", not a PointDataGrid (a PointIndexGrid's points come with --points)");
+  }
+  const vdb::PointDataSpheres spheres(*grid, vdb::PointDataRadii{options.radius, options.radius_attribute});
+  if (spheres.error() != vdb::PointSetError::none)
+    return fail(options.grid_path + ": the grid '" + loaded.name + "': " + refusal_of(spheres));
+  return answer_every_ray(readers, spheres.scene(), options.query);
+}
+
 }  // namespace
 
 int run_hit(int argc, char** argv) {
@@ -172,29 +248,8 @@ int run_hit(int argc, char** argv) {
   std::vector<std::unique_ptr<LineReader>> readers;
   std::string unopened;
   if (!open_inputs(options.inputs, readers, unopened)) return bad_arguments("cannot open " + unopened);
-  PointFile points;
-  std::string error;
-  if (!read_point_file(options.points_path, options.has_radius, options.radius, points, error))
-    return fail(error);
   ::openvdb::initialize();
-  const ::openvdb::math::Transform::Ptr transform =
-      ::openvdb::math::Transform::createLinearTransform(options.voxel_size);
-  const auto grid =
-      ::openvdb::tools::createPointIndexGrid<::openvdb::tools::PointIndexGrid>(points, *transform);
-  const vdb::PointRadii radii{options.radius, points.radii.empty() ? nullptr : &points.radii};
-  const vdb::PointIndexSpheres<PointFile> spheres(*grid, points, radii);
-  if (spheres.error() != vdb::PointSetError::none) {
-    const std::string why = spheres.error() == vdb::PointSetError::map_not_axis_aligned
-                                ? world::describe(spheres.map_error())
-                                : vdb::describe(spheres.error());
-    return fail(options.points_path + ": " + why);
-  }
-  const auto scene = spheres.scene();
-  std::vector<points::PointHit> pending;
-  // The rays are read in double; answer_input_rays's float branch, never taken here, would widen.
-  return answer_input_rays(readers, text::Precision::float64, [&](const auto& ray, std::uint64_t n) {
-    return answer_ray(scene, options.query, converted<double>(ray), n, pending);
-  });
+  return options.grid_path.empty() ? hit_points_file(options, readers) : hit_grid_file(options, readers);
 }
 
 }  // namespace celldda::tool

@@ -34,10 +34,11 @@ if(TARGET celldda_nanovdb)
   gtest_discover_tests(celldda_world_adapter_tests TEST_PREFIX "openvdb." DISCOVERY_MODE PRE_TEST)
 endif()
 
-# Ray hits on a PointIndexGrid's points (contract section 13) against the brute force of
+# Ray hits on a PointIndexGrid's and a PointDataGrid's points (contract section 13) against the brute force of
 # oracle/points.
 if(TARGET celldda_oracle_points)
-  add_executable(celldda_openvdb_point_hits_tests point_index_hits_test.cpp point_index_cases_test.cpp)
+  add_executable(celldda_openvdb_point_hits_tests
+    point_index_hits_test.cpp point_index_cases_test.cpp point_data_hits_test.cpp)
   target_link_libraries(celldda_openvdb_point_hits_tests PRIVATE
     celldda::openvdb celldda_oracle_points celldda_project_options GTest::gtest_main)
   target_include_directories(celldda_openvdb_point_hits_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)

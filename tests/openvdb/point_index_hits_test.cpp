@@ -19,6 +19,7 @@
 #include "celldda/points/point_hits.hpp"
 #include "celldda_openvdb/point_index_hits.hpp"
 #include "support/point_list.hpp"
+#include "support/boundary_coordinates.hpp"
 #include "support/point_hits_check.hpp"
 
 namespace celldda::vdb {
@@ -46,18 +47,7 @@ std::vector<MapCase> transforms() {
   return setups;
 }
 
-// An index-space coordinate near the boundaries that matter: half-integers (cell boundaries),
-// the cell boundaries of leaves (7.5, -0.5, -8.5, ...), integers, or anywhere.
-double index_coordinate(std::mt19937_64& random) {
-  std::uniform_int_distribution<int> half_steps(-12, 12), kind(0, 5);
-  std::uniform_real_distribution<double> anywhere(-6, 6);
-  const double offsets[] = {0, 0x1p-40, -0x1p-40, 0x1p-20, -0x1p-20, 0.25};
-  switch (kind(random)) {
-    case 0: return anywhere(random);
-    case 1: return (random() % 2 ? 7.5 : -8.5) + offsets[random() % 6];
-    default: return half_steps(random) * 0.5 + offsets[random() % 6];
-  }
-}
+using testing::boundary_index_coordinate;
 
 double world_of_index(const ::openvdb::math::Transform& transform, int axis, double u) {
   return transform.indexToWorld(::openvdb::Vec3d(u, u, u))[axis];
@@ -75,7 +65,7 @@ Scene random_scene(std::mt19937_64& random, const ::openvdb::math::Transform& tr
   const int count = 20 + static_cast<int>(random() % 200);
   for (int n = 0; n < count; ++n) {
     ::openvdb::Vec3R p;
-    for (int a = 0; a < 3; ++a) p[a] = world_of_index(transform, a, index_coordinate(random));
+    for (int a = 0; a < 3; ++a) p[a] = world_of_index(transform, a, boundary_index_coordinate(random));
     scene.points.positions.push_back(p);
   }
   const double radii[] = {0, 0x1p-30, 0.1, 0.5, 1, 2.5};  // in voxels
@@ -91,7 +81,7 @@ Ray<double> random_ray(std::mt19937_64& random, const Scene& scene,
                        const ::openvdb::math::Transform& transform) {
   Ray<double> ray;
   std::uniform_real_distribution<double> unit(-1, 1);
-  for (int a = 0; a < 3; ++a) ray.origin[a] = world_of_index(transform, a, index_coordinate(random));
+  for (int a = 0; a < 3; ++a) ray.origin[a] = world_of_index(transform, a, boundary_index_coordinate(random));
   const int kind = static_cast<int>(random() % 4);
   if (kind == 0) {  // along an axis
     ray.direction[random() % 3] = random() % 2 ? 1 : -1;

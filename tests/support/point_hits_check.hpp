@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdio>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,17 +18,23 @@
 
 namespace celldda::testing {
 
+/// The reference's ball of a sphere whose centre is a double (no tail).
 inline oracle::points::Ball reference_ball(const points::Sphere& s) { return {s.center, s.radius}; }
 
+inline std::vector<oracle::points::Ball> reference_balls(const std::vector<points::Sphere>& spheres) {
+  std::vector<oracle::points::Ball> balls;
+  for (const points::Sphere& s : spheres) balls.push_back(reference_ball(s));
+  return balls;
+}
+
 /// Every ball the ray meets, in exact entry order, ties by index: the brute force.
-inline std::vector<std::uint64_t> brute_force_hits(const std::vector<points::Sphere>& balls,
+inline std::vector<std::uint64_t> brute_force_hits(const std::vector<oracle::points::Ball>& balls,
                                                    const Ray<double>& ray) {
   std::vector<std::uint64_t> hits;
   for (std::uint64_t n = 0; n < balls.size(); ++n)
-    if (oracle::points::ball_meets_segment(ray, reference_ball(balls[n]))) hits.push_back(n);
+    if (oracle::points::ball_meets_segment(ray, balls[n])) hits.push_back(n);
   std::stable_sort(hits.begin(), hits.end(), [&](std::uint64_t a, std::uint64_t b) {
-    return oracle::points::compare_entry_times(ray, reference_ball(balls[a]),
-                                               reference_ball(balls[b])) < 0;
+    return oracle::points::compare_entry_times(ray, balls[a], balls[b]) < 0;
   });
   return hits;
 }
@@ -73,10 +80,10 @@ inline std::string id_list(const std::vector<std::uint64_t>& ids) {
 
 /// Checks for_each_hit (the ids in order, each time the entry time correctly rounded, no ball
 /// tested twice), first_hit and any_hit on `scene` for a ray in the sphere domain; `balls[n]`
-/// is point n's ball.
+/// is point n's ball as the reference sees it.
 template <class ReachView, class Buckets>
 PointHitsCheck check_point_hits(const points::PointScene<ReachView, Buckets>& scene,
-                                const std::vector<points::Sphere>& balls, const Ray<double>& ray) {
+                                const std::vector<oracle::points::Ball>& balls, const Ray<double>& ray) {
   PointHitsCheck check;
   check.expected = brute_force_hits(balls, ray);
   std::vector<std::uint64_t> tested;
@@ -100,8 +107,11 @@ PointHitsCheck check_point_hits(const points::PointScene<ReachView, Buckets>& sc
     return check;
   }
   for (std::size_t i = 0; i < all.size(); ++i)
-    if (!oracle::points::is_rounded_entry_time(ray, reference_ball(balls[all[i]]), times[i])) {
-      check.difference = "point " + std::to_string(all[i]) + ": its time is not the rounded entry time";
+    if (!oracle::points::is_rounded_entry_time(ray, balls[all[i]], times[i])) {
+      char times_text[96];
+      std::snprintf(times_text, sizeof times_text, " (t %a, the reference's entry near %a)", times[i],
+                    oracle::points::approximate_entry_time(ray, balls[all[i]]));
+      check.difference = "point " + std::to_string(all[i]) + ": its time is not the rounded entry time" + times_text;
       return check;
     }
   std::sort(tested.begin(), tested.end());
@@ -124,6 +134,13 @@ PointHitsCheck check_point_hits(const points::PointScene<ReachView, Buckets>& sc
     check.difference = "any hit:" + detail::id_list(any ? std::vector<std::uint64_t>{any->id}
                                                         : std::vector<std::uint64_t>{});
   return check;
+}
+
+/// The same, for balls whose centres are doubles.
+template <class ReachView, class Buckets>
+PointHitsCheck check_point_hits(const points::PointScene<ReachView, Buckets>& scene,
+                                const std::vector<points::Sphere>& balls, const Ray<double>& ray) {
+  return check_point_hits(scene, reference_balls(balls), ray);
 }
 
 }  // namespace celldda::testing

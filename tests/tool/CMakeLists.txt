@@ -180,7 +180,7 @@ if(TARGET celldda_scenes)
   tool_test(hit.voxel_size 1 ARGS hit ${hit_points} --voxel-size 0.1 ${hit}/rays.txt
     EXPECTED ${hit}/expected-first.txt)
   set(hit_refusals
-    "no_points|--points takes a file name|hit"
+    "no_points|give one of --points FILE, --grid FILE|hit"
     "missing_points|cannot open no-such-points\\.txt|hit^--points^no-such-points.txt^--radius^1"
     "no_radius|points\\.txt line 4: no radius, and no --radius given|hit^--points^${hit}/points.txt"
     "bad_point_line|rays\\.txt line 3: expected 'x y z \\[radius\\]'|hit^--points^${hit}/rays.txt^--radius^1"
@@ -188,10 +188,51 @@ if(TARGET celldda_scenes)
     "bad_voxel_size|--voxel-size takes a finite number > 0, not 0|hit^--points^${hit}/points.txt^--radius^1^--voxel-size^0"
     "huge_radius|a radius spans more than 4096 voxels|hit^--points^${hit}/points.txt^--radius^5000"
     "two_queries|give one of --all, --any|hit^${hit}/rays.txt^--points^${hit}/points.txt^--radius^1^--all^--any"
-    "grid|--grid is not supported yet|hit^--grid^x.vdb"
+    "points_and_grid|give one of --points FILE, --grid FILE|hit^--grid^x.vdb^--points^${hit}/points.txt^--radius^1"
+    "grid_name_without_grid|--grid-name and --radius-attribute are for --grid|hit^--points^${hit}/points.txt^--radius^1^--grid-name^x"
     "missing_rays|cannot open no-such-rays\\.txt|hit^--points^${hit}/points.txt^--radius^1^no-such-rays.txt")
   tool_refusals(hit_refuses "" ${hit_refusals})
-  tool_test(hit_help 0 ARGS hit --help MATCH "--points FILE.*--radius.*--voxel-size.*--all.*--any")
+  tool_test(hit_help 0 ARGS hit --help
+    MATCH "--points FILE.*--radius.*--voxel-size.*--all.*--any.*--grid FILE.*--grid-name.*--radius-attribute")
+endif()
+
+# `celldda hit --grid`: the PointDataGrids of the grid tests' sphere scene (voxel 0.5,
+# translated) and clusters scene, their seeded rays, every answer checked by
+# hit_grid_check.cpp against a CORE brute force over every ball read through OpenVDB; and every
+# refusal of a grid.
+if(TARGET celldda_scenes AND TARGET celldda_oracle_trees AND TARGET celldda_oracle_points)
+  add_executable(celldda_hit_grid_check hit_grid_check.cpp)
+  target_link_libraries(celldda_hit_grid_check PRIVATE celldda::openvdb celldda_oracle_points celldda_project_options)
+  set(hit_grid_cases
+    "sphere|points|world|0.3"
+    "sphere|points|world|0.15"
+    "clusters|cluster_points|index|0.7")
+  foreach(case IN LISTS hit_grid_cases)
+    string(REPLACE "|" ";" fields "${case}")
+    list(GET fields 0 name)
+    list(GET fields 1 grid)
+    list(GET fields 2 space)
+    list(GET fields 3 radius)
+    foreach(query first all)
+      set(test tool.hit.grid.${name}.r${radius}.${query})
+      add_test(NAME ${test} COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:celldda_tool>
+        -DCHECK=$<TARGET_FILE:celldda_hit_grid_check> -DGRIDFILE=${scenes}/${name}.vdb -DGRID=${grid}
+        -DRAYS=${scenes}/${name}-${grid}-${space}-rays.txt -DRADIUS=${radius} -DQUERY=${query}
+        -DOUT=${scenes}/hit-${name}-${radius}-${query}.txt -P ${hit}/check_grid_hits.cmake)
+      set_tests_properties(${test} PROPERTIES FIXTURES_REQUIRED grid_scenes)
+    endforeach()
+  endforeach()
+  set(sphere_grid ${scenes}/sphere.vdb)
+  set(hit_grid_refusals
+    "not_point_data|the grid 'density' is Tree_float_5_4_3, not a PointDataGrid|hit^--grid^${scenes}/fog.vdb^--radius^1"
+    "no_radius|--grid takes one of --radius R, --radius-attribute NAME|hit^--grid^${sphere_grid}"
+    "two_radii|--grid takes one of --radius R, --radius-attribute NAME|hit^--grid^${sphere_grid}^--radius^1^--radius-attribute^pscale"
+    "no_radius_attribute|the radius attribute is absent or not of float|hit^--grid^${sphere_grid}^--radius-attribute^pscale"
+    "voxel_size|--voxel-size is for --points|hit^--grid^${sphere_grid}^--radius^1^--voxel-size^2"
+    "missing_file|cannot open no-such\\.vdb|hit^--grid^no-such.vdb^--radius^1"
+    "wrong_name|holds no grid named 'nope'|hit^--grid^${sphere_grid}^--grid-name^nope^--radius^1"
+    "huge_radius|a radius spans more than 4096 voxels|hit^--grid^${sphere_grid}^--radius^5000")
+  tool_refusals(hit_grid_refuses grid_scenes ${hit_grid_refusals})
 endif()
 
 # `celldda render --slice` (built with libpng): each picture read back whole with libpng, every

@@ -21,7 +21,9 @@ Quadratic quadratic(const Ray<double>& ray, const Ball& ball) {
   Real a = 0, b = 0, c = -Real(ball.radius) * Real(ball.radius);
   for (int axis = 0; axis < 3; ++axis) {
     const Real d = ray.direction[axis];
-    const Real e = Real(ball.center[axis]) - Real(ray.origin[axis]);
+    const Real center =
+        Real(ball.center[axis]) + Real(ball.scale[axis]) * (Real(ball.voxel[axis]) + Real(ball.offset[axis]));
+    const Real e = center - Real(ray.origin[axis]);
     a += d * d;
     b += d * e;
     c += e * e;

@@ -20,6 +20,23 @@
 
 namespace celldda::exact {
 
+/// Shewchuk's Grow-Expansion with zero elimination: adds b exactly to the nonoverlapping,
+/// increasing, zero-free components[0, size), keeping those properties (his Theorem 10), and
+/// returns the new size, at most size + 1 (components must hold that many). Written in place:
+/// the output index never passes the input index.
+inline std::size_t grow_expansion(double* components, std::size_t size, double b) {
+  if (b == 0) return size;
+  double carry = b;
+  std::size_t out = 0;
+  for (std::size_t i = 0; i < size; ++i) {
+    const TwoTerm sum = two_sum(carry, components[i]);
+    if (sum.lo != 0) components[out++] = sum.lo;
+    carry = sum.hi;
+  }
+  if (carry != 0) components[out++] = carry;
+  return out;
+}
+
 /// An exact real number as a sum of nonoverlapping doubles (increasing magnitude, no zeros).
 class Expansion {
  public:
@@ -60,20 +77,11 @@ class Expansion {
   }
 
  private:
-  // Shewchuk's Grow-Expansion with zero elimination: adds b exactly, keeping the components
-  // nonoverlapping and increasing (his Theorem 10). Written in place: the output index never
-  // passes the input index.
   void grow(double b) {
     if (b == 0) return;
-    double carry = b;
-    std::size_t out = 0;
-    for (std::size_t i = 0; i < components_.size(); ++i) {
-      const TwoTerm sum = two_sum(carry, components_[i]);
-      if (sum.lo != 0) components_[out++] = sum.lo;
-      carry = sum.hi;
-    }
-    components_.resize(out);
-    if (carry != 0) components_.push_back(carry);
+    const std::size_t size = components_.size();
+    components_.push_back(0);
+    components_.resize(grow_expansion(components_.data(), size, b));
   }
 
   std::vector<double> components_;

@@ -12,9 +12,11 @@
 // u (|e| + w) with |e| <= (1 + 4u) M_a / |d_a|, so a widening w >= 5u M_a / |d_a| + u w keeps
 // the exact endpoint inside. The widening used, w = fl(fl(M_a 2^-50) / |d_a|) with M_a summed in
 // double, is at least (1 - u)^4 8u M_a / |d_a|, which is more. No step underflows or
-// overflows in sphere_hit.hpp's domain: every input is 0 or of magnitude in [2^-60, 2^60], so
-// every nonzero sum is a multiple of 2^-112 below 2^62, M_a 2^-50 >= 2^-110, and a quotient
-// lies in [2^-172, 2^122].
+// overflows in sphere_hit.hpp's domain: every ray and centre input is 0 or of magnitude in
+// [2^-60, 2^60], and the radius is 0 or in [2^-112, 2^61] (a ball's radius, or the enclosing
+// radius of a centre with a tail, sphere_hit.hpp), so every operand is a multiple of 2^-164,
+// every nonzero sum is at least 2^-164 and below 2^63, M_a 2^-50 >= 2^-162 and a quotient lies
+// in [2^-225, 2^124]: far from the subnormals and from overflow, so each rounding is within u.
 // For an axis with d_a == 0, the segment stays at o_a: it misses the slab when |o_a - c_a| > r.
 // g = fl(|o_a - c_a|) is at most (1 + u) |o_a - c_a|, so fl(g (1 - 2^-52)) <= g (1 - 2^-52)(1 + u)
 // <= (1 - u) g <= |o_a - c_a|, and fl(g (1 - 2^-52)) > r proves the miss.

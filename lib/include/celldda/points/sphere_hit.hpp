@@ -37,6 +37,10 @@
 // The root floor: B and C are multiples of 2^-224 with |B| < 2^123, A < 2^122. A root t != 0
 // has C = t (2B - A t). If C != 0 then |C| >= 2^-224, and |t| < 2^-350 would give
 // |C| < 2^-350 (2^124 + 1) < 2^-224. If C == 0 the roots are 0 and 2B/A, |2B/A| > 2^-346.
+// A centre that is not a double (a grid's point, points/grid_point_center.hpp) is `center`
+// plus a tail of doubles, each a multiple of 2^-112 and at most 2^-52 |center| (both checked):
+// the centre is then a multiple of 2^-112 of magnitude below 2^60 (1 + 2^-50), and every bound
+// above keeps holding (each has a factor 2 to spare).
 #pragma once
 
 #include <algorithm>
@@ -53,11 +57,24 @@
 
 namespace celldda::points {
 
-/// The closed ball |p - center| <= radius, in the coordinates of the rays it is tested with.
+/// The number of doubles beyond `center` that an exact centre may need per axis.
+inline constexpr int center_tail_size = 4;
+
+/// The closed ball |p - c| <= radius, in the coordinates of the rays it is tested with. The
+/// centre c is `center`, or, on an axis whose tail is not zero, `center` plus the tail exactly
+/// (a centre that no double holds: a point of a grid, points/grid_point_center.hpp).
 struct Sphere {
-  std::array<double, 3> center{};
+  std::array<double, 3> center{};  ///< the centre, or its largest part
   double radius = 0;
+  /// The rest of the centre per axis, largest first, then zeros: all zero for a double centre.
+  std::array<std::array<double, center_tail_size>, 3> center_tail{};
 };
+
+/// True when some axis's centre is not the double `center` alone.
+inline bool has_center_tail(const Sphere& sphere) {
+  return sphere.center_tail[0][0] != 0 || sphere.center_tail[1][0] != 0 ||
+         sphere.center_tail[2][0] != 0;
+}
 
 /// Why a ray/sphere query cannot be decided. `none` means it can.
 enum class SphereError : std::uint8_t {
@@ -67,6 +84,7 @@ enum class SphereError : std::uint8_t {
   reversed_range,   ///< t0 > t1
   negative_radius,  ///< radius < 0
   outside_domain,   ///< a nonzero input of magnitude below 2^-60 or above 2^60
+  center_tail,      ///< a centre's tail not a multiple of 2^-112, or above 2^-52 |center|
 };
 
 /// The reason in words.
@@ -78,6 +96,7 @@ constexpr const char* describe(SphereError error) {
     case SphereError::reversed_range: return "t0 greater than t1";
     case SphereError::negative_radius: return "negative radius";
     case SphereError::outside_domain: return "input magnitude outside [2^-60, 2^60]";
+    case SphereError::center_tail: return "a centre needs bits below 2^-112";
   }
   return "unknown";
 }
@@ -138,7 +157,28 @@ inline SphereError check_sphere_query(const Ray<double>& ray, const Sphere& sphe
     if (!in_domain(x)) return SphereError::outside_domain;
   if (!in_domain(ray.t0) || !in_domain(ray.t1) || !in_domain(sphere.radius))
     return SphereError::outside_domain;
+  if (!has_center_tail(sphere)) return SphereError::none;
+  for (int axis = 0; axis < 3; ++axis)
+    for (double x : sphere.center_tail[axis]) {
+      // |x| <= 2^-52 |center| <= 2^8 keeps x * 2^112 finite and exact (a power of two).
+      if (!std::isfinite(x) || !(std::fabs(x) <= 0x1p-52 * std::fabs(sphere.center[axis])))
+        return SphereError::center_tail;
+      const double scaled = x * 0x1p112;
+      if (std::trunc(scaled) != scaled) return SphereError::center_tail;
+    }
   return SphereError::none;
+}
+
+/// A radius whose ball about the double `center` holds the sphere's ball: the radius plus every
+/// tail component's magnitude, rounded up. Each of the (at most 12) additions rounds down by
+/// at most a factor (1 - 2^-53), and the last product by (1 - 2^-53) too; (1 - 2^-53)^13
+/// (1 + 2^-48) > 1, so the result is at least the exact sum.
+inline double enclosing_radius(const Sphere& sphere) {
+  if (!has_center_tail(sphere)) return sphere.radius;
+  double sum = sphere.radius;
+  for (const auto& tail : sphere.center_tail)
+    for (double x : tail) sum += std::fabs(x);
+  return sum * (1 + 0x1p-48);
 }
 
 namespace detail {
@@ -153,8 +193,18 @@ struct Query {
 // doubles; t is x + h (h = 0 for a double, half a gap for a midpoint).
 
 template <class N>
+N center_of(const Query& q, int axis) {  // c on one axis, exactly
+  N c(q.sphere.center[axis]);
+  for (double x : q.sphere.center_tail[axis]) {
+    if (x == 0) break;  // the tail's zeros come last
+    c = c + N(x);
+  }
+  return c;
+}
+
+template <class N>
 N point_offset(const Query& q, int axis, const N& t) {  // o + t d - c on one axis
-  return N(q.ray.origin[axis]) - N(q.sphere.center[axis]) + t * N(q.ray.direction[axis]);
+  return N(q.ray.origin[axis]) - center_of<N>(q, axis) + t * N(q.ray.direction[axis]);
 }
 
 template <class N>
@@ -179,7 +229,7 @@ template <class N>
 N half_linear(const Query& q) {  // B
   N sum{};
   for (int axis = 0; axis < 3; ++axis)
-    sum = sum + N(q.ray.direction[axis]) * (N(q.sphere.center[axis]) - N(q.ray.origin[axis]));
+    sum = sum + N(q.ray.direction[axis]) * (center_of<N>(q, axis) - N(q.ray.origin[axis]));
   return sum;
 }
 
@@ -188,7 +238,7 @@ N discriminant(const Query& q) {  // D = B^2 - A C
   N a{}, c = -(N(q.sphere.radius) * N(q.sphere.radius));
   for (int axis = 0; axis < 3; ++axis) {
     const N d(q.ray.direction[axis]);
-    const N e = N(q.sphere.center[axis]) - N(q.ray.origin[axis]);
+    const N e = center_of<N>(q, axis) - N(q.ray.origin[axis]);
     a = a + d * d;
     c = c + e * e;
   }
@@ -394,7 +444,7 @@ inline SphereEntry sphere_entry(const Ray<double>& ray, const Sphere& sphere,
   SphereEntry entry;
   entry.error = check_sphere_query(ray, sphere);
   if (entry.error != SphereError::none) return entry;
-  if (box_surely_missed(ray, sphere.center, sphere.radius)) {  // most balls a walk tests
+  if (box_surely_missed(ray, sphere.center, enclosing_radius(sphere))) {  // most balls a walk tests
     if (counts) ++counts->box_rejections;
     return entry;
   }

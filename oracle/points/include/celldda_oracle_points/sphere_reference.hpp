@@ -12,10 +12,16 @@
 
 namespace celldda::oracle::points {
 
-/// A closed ball in index space.
+/// A closed ball, in the coordinates of the rays it is tested with. Its centre is, per axis,
+/// center + scale (voxel + offset) in exact arithmetic: a point a grid stores as a voxel and
+/// an offset, through the grid's axis-aligned map (contract section 13); with scale zero, the
+/// double `center` itself.
 struct Ball {
   std::array<double, 3> center{};
   double radius = 0;
+  std::array<double, 3> scale{};
+  std::array<double, 3> voxel{};
+  std::array<double, 3> offset{};
 };
 
 /// Whether some point o + t d, t in [t0, t1], lies in the closed ball.
