@@ -1,5 +1,6 @@
 #include "render_points_command.hpp"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -14,13 +15,17 @@
 #include <unistd.h>
 
 #include <openvdb/openvdb.h>
+#include <openvdb/points/PointDataGrid.h>
 #include <openvdb/tools/PointIndexGrid.h>
 
 #include "canvas.hpp"
 #include "celldda/points/point_hits.hpp"
 #include "celldda/points/sphere_hit.hpp"
 #include "celldda/trace.hpp"
+#include "celldda/world/axis_map.hpp"
+#include "celldda_openvdb/point_data_hits.hpp"
 #include "celldda_openvdb/point_index_hits.hpp"
+#include "grid_file.hpp"
 #include "png_file.hpp"
 #include "point_file.hpp"
 #include "ray_input.hpp"
@@ -31,10 +36,13 @@ namespace {
 
 const char* const render_points_usage =
     "usage: celldda render --output FILE.png [--points FILE [--radius R]] [--size N] [--seed S]\n"
+    "       celldda render --output FILE.png --grid FILE [--grid-name NAME]\n"
+    "                      (--radius R | --radius-attribute NAME) [--size N]\n"
     "\n"
     "Draws a point scene three times side by side, one ray a pixel (an orthographic camera\n"
     "looking down and sideways at the points), each ball shaded by its normal and coloured by\n"
-    "its index, each panel from its method's real traversal of the cells (voxel size 1):\n"
+    "its index, each panel from its method's real traversal of the cells (the grid's voxels;\n"
+    "the DDAs trace the ray taken to index space in double, as OpenVDB's worldToIndex does):\n"
     "  node DDA   exact mode, node convention, the ray as it is: each node's index taken as a\n"
     "             cell and its points tested, stopping at the first node with a hit: what\n"
     "             math::DDA or HDDA gives a point lookup without the +1/2 offset;\n"
@@ -51,12 +59,17 @@ const char* const render_points_usage =
     "  --output FILE, -o FILE  the PNG to write; required\n"
     "  --points FILE           draw these points instead ('x y z [radius]' a line, as\n"
     "                          celldda hit reads them), the view fitted to them\n"
-    "  --radius R              the radius of points without one (with --points)\n"
+    "  --radius R              the radius of points without one (with --points), or of\n"
+    "                          every point (with --grid)\n"
+    "  --grid FILE             draw the PointDataGrid of this OpenVDB file (the only grid,\n"
+    "                          or --grid-name's), each point at its exact position\n"
+    "  --grid-name NAME        the grid to draw, when the file holds several\n"
+    "  --radius-attribute NAME each point's radius from its float attribute NAME (--grid)\n"
     "  --size N                each panel's width and height in pixels, 32 to 2048 (default 360)\n"
     "  --seed S                the built-in scene's seed (default 1)\n"
     "  -h, --help              this text\n"
-    "Exit status: 0 drawn, 2 bad arguments or a points file that cannot be read or traced,\n"
-    "or a file that cannot be written.\n";
+    "Exit status: 0 drawn, 2 bad arguments, a points file or grid that cannot be read or\n"
+    "traced, or a file that cannot be written.\n";
 
 int refuse(const std::string& message) {
   std::fprintf(stderr, "celldda render: %s\n", message.c_str());
@@ -105,11 +118,23 @@ PixelHit nearest_in_cell(Cursor& cursor, const Index3& cell, const Ray<double>& 
   return best;
 }
 
+// The ray in index space as OpenVDB's worldToIndex takes it, (o - T) / s and d / s per axis in
+// double, t kept: what a user hands a node DDA. Exact for the unit map.
+Ray<double> index_ray_of(const Ray<double>& world_ray, const world::AxisMap& map) {
+  Ray<double> index = world_ray;
+  for (int a = 0; a < 3; ++a) {
+    index.origin[a] = (world_ray.origin[a] - map.translation()[a]) / map.scale()[a];
+    index.direction[a] = world_ray.direction[a] / map.scale()[a];
+  }
+  return index;
+}
+
 // A node or cell traversal that tests each visited index's points, stopping at the first index
-// with a hit: the loop a user writes around math::DDA or the recipe.
+// with a hit: the loop a user writes around math::DDA or the recipe. `traced` is the index-space
+// ray the traversal steps; `ray` the world ray the balls are tested with.
 template <class T, class Spheres>
-PixelHit first_hit_by_lookup(const Spheres& spheres, const Ray<T>& traced, Grid grid, Mode mode) {
-  const Ray<double> ray = converted<double>(traced);
+PixelHit first_hit_by_lookup(const Spheres& spheres, const Ray<double>& ray, const Ray<T>& traced, Grid grid,
+                             Mode mode) {
   PixelHit found;
   auto cursor = spheres.cursor();
   // trace() has no early exit: once a hit is found, the remaining entries are passed over.
@@ -154,82 +179,25 @@ struct MethodTally {
   std::uint64_t rays = 0, hits = 0, missed = 0, other_ball = 0;
 };
 
-}  // namespace
-
-int run_render_points(int argc, char** argv) {
-  std::string output, points_path;
-  bool has_radius = false;
-  double radius = 0;
-  int size = 360;
-  std::uint64_t seed = 1;
-  for (int i = 0; i < argc; ++i) {
-    std::string arg = argv[i];
-    if (arg == "-h" || arg == "--help") {
-      std::fputs(render_points_usage, stdout);
-      return 0;
-    }
-    if (arg == "--grid") return refuse("--grid is not supported yet: this version draws built-in or --points scenes");
-    std::string value;
-    const std::size_t equals = arg.find('=');
-    if (arg.rfind("--", 0) == 0 && equals != std::string::npos) {
-      value = arg.substr(equals + 1);
-      arg.resize(equals);
-    } else if (arg == "--output" || arg == "-o" || arg == "--points" || arg == "--radius" || arg == "--size" ||
-               arg == "--seed") {
-      if (i + 1 == argc) return refuse("missing value for " + arg);
-      value = argv[++i];
-    } else {
-      return refuse("unknown option " + arg + "\ntry 'celldda render --help'");
-    }
-    char* end = nullptr;
-    if (arg == "--output" || arg == "-o") {
-      output = value;
-    } else if (arg == "--points") {
-      points_path = value;
-    } else if (arg == "--radius") {
-      radius = std::strtod(value.c_str(), &end);
-      if (value.empty() || *end != '\0' || !(radius >= 0) || !std::isfinite(radius))
-        return refuse("--radius takes a finite number >= 0, not " + value);
-      has_radius = true;
-    } else if (arg == "--size") {
-      const long n = std::strtol(value.c_str(), &end, 10);
-      if (value.empty() || *end != '\0' || n < 32 || n > 2048) return refuse("--size takes 32 to 2048, not " + value);
-      size = static_cast<int>(n);
-    } else if (arg == "--seed") {
-      const unsigned long long n = std::strtoull(value.c_str(), &end, 10);
-      if (value.empty() || value[0] == '-' || *end != '\0') return refuse("--seed takes a whole number, not " + value);
-      seed = n;
-    } else {
-      return refuse("unknown option " + arg);
-    }
-  }
-  if (output.empty()) return refuse("--output is required");
-  PointFile points;
-  std::string error;
-  if (points_path.empty()) {
-    built_in_scene(seed, points);
-  } else if (!read_point_file(points_path, has_radius, radius, points, error)) {
-    return refuse(error);
-  }
-  if (points.size() == 0) return refuse(points_path + ": no points");
-  ::openvdb::initialize();
-  const auto transform = ::openvdb::math::Transform::createLinearTransform(1.0);
-  const auto grid = ::openvdb::tools::createPointIndexGrid<::openvdb::tools::PointIndexGrid>(points, *transform);
-  const vdb::PointRadii radii{radius, points.radii.empty() ? nullptr : &points.radii};
-  const vdb::PointIndexSpheres<PointFile> spheres(*grid, points, radii);
-  if (spheres.error() != vdb::PointSetError::none)
-    return refuse((points_path.empty() ? std::string("built-in scene") : points_path) + ": " +
-                  vdb::describe(spheres.error()));
-
+// Draws the three panels of a point set and prints their tallies (see the usage).
+template <class Spheres>
+int render(const Spheres& spheres, std::uint64_t count, const std::string& scene_name, const std::string& output,
+           int size) {
+  const auto scene = spheres.scene();
+  const world::AxisMap& map = scene.map;
   // The view: the points' box grown by the largest radius and a voxel, seen along d.
   std::array<double, 3> lo{}, hi{};
-  for (std::size_t n = 0; n < points.size(); ++n)
+  double voxel = 0;
+  for (int a = 0; a < 3; ++a) voxel = std::max(voxel, std::fabs(map.scale()[a]));
+  for (std::uint64_t n = 0; n < count; ++n) {
+    const points::Sphere ball = spheres.ball(n);
     for (int a = 0; a < 3; ++a) {
-      const double x = points.positions[n][a];
+      const double x = ball.center[a];
       lo[a] = n == 0 ? x : std::min(lo[a], x);
       hi[a] = n == 0 ? x : std::max(hi[a], x);
     }
-  const double margin = spheres.max_radius() + 1;
+  }
+  const double margin = spheres.max_radius() + voxel;
   const double width = std::max(hi[0] - lo[0], hi[1] - lo[1]) + 2 * margin;
   const std::array<double, 3> direction{0.3, 0.2, -1};
   const double depth = hi[2] - lo[2] + 2 * margin;
@@ -253,10 +221,9 @@ int run_render_points(int argc, char** argv) {
   std::vector<PixelHit> reference(static_cast<std::size_t>(size) * size);
   for (int py = 0; py < size; ++py)
     for (int px = 0; px < size; ++px)
-      reference[static_cast<std::size_t>(py) * size + px] = first_hit_of_all(spheres, points.size(), pixel_ray(px, py));
+      reference[static_cast<std::size_t>(py) * size + px] = first_hit_of_all(spheres, count, pixel_ray(px, py));
   std::array<MethodTally, 3> tallies{MethodTally{"node DDA"}, MethodTally{"seed, float"}, MethodTally{"celldda"}};
   const bool show_progress = 3.0 * size * size >= 250000 && isatty(STDERR_FILENO);
-  const auto scene = spheres.scene();
   for (int m = 0; m < 3; ++m) {
     MethodTally& tally = tallies[m];
     const int x0 = 8 + m * (size + 8), y0 = label;
@@ -270,9 +237,11 @@ int run_render_points(int argc, char** argv) {
           const std::optional<points::PointHit> h = points::first_hit(scene, ray);
           if (h) hit = {true, h->id, h->normal};
         } else if (m == 0) {
-          hit = first_hit_by_lookup(spheres, ray, Grid{Convention::node, 0}, Mode::exact);
-        } else {
-          hit = first_hit_by_lookup(spheres, converted<float>(ray), Grid{Convention::cell, 0}, Mode::seed);
+          hit = first_hit_by_lookup(spheres, ray, index_ray_of(ray, map), Grid{Convention::node, 0}, Mode::exact);
+        } else {  // the user's ray in float, its index-space ray in float
+          const Ray<double> rounded = converted<double>(converted<float>(ray));
+          hit = first_hit_by_lookup(spheres, rounded, converted<float>(index_ray_of(rounded, map)),
+                                    Grid{Convention::cell, 0}, Mode::seed);
         }
       }
       if (show_progress) {
@@ -294,10 +263,9 @@ int run_render_points(int argc, char** argv) {
     canvas.text(x0, 6, 2, tally.name, Rgb{230, 230, 230});
   }
   if (show_progress) std::fputs("\n", stderr);
-  error = write_png_file(output, canvas.width(), canvas.height(), canvas.pixels());
+  const std::string error = write_png_file(output, canvas.width(), canvas.height(), canvas.pixels());
   if (!error.empty()) return refuse(error);
-  if (points_path.empty()) std::printf("scene: built-in, seed %llu, %zu points\n", (unsigned long long)seed, points.size());
-  else std::printf("scene: %s, %zu points\n", points_path.c_str(), points.size());
+  std::printf("scene: %s, %llu points\n", scene_name.c_str(), (unsigned long long)count);
   for (const MethodTally& t : tallies)
     std::printf("%-12s %llu rays, %.0f rays/s, %llu hits; of the brute force's hits: %llu missed, %llu on "
                 "another ball\n",
@@ -305,6 +273,114 @@ int run_render_points(int argc, char** argv) {
                 (unsigned long long)t.hits, (unsigned long long)t.missed, (unsigned long long)t.other_ball);
   std::printf("PNG %dx%d %s\n", canvas.width(), canvas.height(), output.c_str());
   return 0;
+}
+
+// The PointDataGrid of an OpenVDB file, drawn.
+int render_grid(const std::string& path, const std::string& name, const vdb::PointDataRadii& radii,
+                const std::string& output, int size) {
+  LoadedGrid loaded;
+  std::string error;
+  if (!load_grid(path, name, loaded, error)) return refuse(error);
+  const auto grid = loaded.openvdb_grid ? ::openvdb::GridBase::grid<::openvdb::points::PointDataGrid>(loaded.openvdb_grid)
+                                        : nullptr;
+  if (!grid) {
+    const std::string type = loaded.openvdb_grid ? loaded.openvdb_grid->type() : "a NanoVDB grid";
+    return refuse(path + ": the grid '" + loaded.name + "' is " + type + ", not a PointDataGrid");
+  }
+  const vdb::PointDataSpheres spheres(*grid, radii);
+  if (spheres.error() != vdb::PointSetError::none) {
+    const std::string why = spheres.error() == vdb::PointSetError::map_not_axis_aligned
+                                ? world::describe(spheres.map_error())
+                                : vdb::describe(spheres.error());
+    return refuse(path + ": the grid '" + loaded.name + "': " + why);
+  }
+  if (spheres.point_count() == 0) return refuse(path + ": the grid '" + loaded.name + "' holds no points");
+  return render(spheres, spheres.point_count(), path + " '" + loaded.name + "'", output, size);
+}
+
+}  // namespace
+
+int run_render_points(int argc, char** argv) {
+  std::string output, points_path, grid_path, grid_name, radius_attribute;
+  bool has_radius = false;
+  double radius = 0;
+  int size = 360;
+  std::uint64_t seed = 1;
+  for (int i = 0; i < argc; ++i) {
+    std::string arg = argv[i];
+    if (arg == "-h" || arg == "--help") {
+      std::fputs(render_points_usage, stdout);
+      return 0;
+    }
+    std::string value;
+    const std::size_t equals = arg.find('=');
+    if (arg.rfind("--", 0) == 0 && equals != std::string::npos) {
+      value = arg.substr(equals + 1);
+      arg.resize(equals);
+    } else if (arg == "--output" || arg == "-o" || arg == "--points" || arg == "--radius" || arg == "--size" ||
+               arg == "--seed" || arg == "--grid" || arg == "--grid-name" || arg == "--radius-attribute") {
+      if (i + 1 == argc) return refuse("missing value for " + arg);
+      value = argv[++i];
+    } else {
+      return refuse("unknown option " + arg + "\ntry 'celldda render --help'");
+    }
+    char* end = nullptr;
+    if (arg == "--output" || arg == "-o") {
+      output = value;
+    } else if (arg == "--points") {
+      points_path = value;
+    } else if (arg == "--grid") {
+      grid_path = value;
+    } else if (arg == "--grid-name") {
+      grid_name = value;
+    } else if (arg == "--radius-attribute") {
+      if (value.empty()) return refuse("--radius-attribute takes an attribute name");
+      radius_attribute = value;
+    } else if (arg == "--radius") {
+      radius = std::strtod(value.c_str(), &end);
+      if (value.empty() || *end != '\0' || !(radius >= 0) || !std::isfinite(radius))
+        return refuse("--radius takes a finite number >= 0, not " + value);
+      has_radius = true;
+    } else if (arg == "--size") {
+      const long n = std::strtol(value.c_str(), &end, 10);
+      if (value.empty() || *end != '\0' || n < 32 || n > 2048) return refuse("--size takes 32 to 2048, not " + value);
+      size = static_cast<int>(n);
+    } else if (arg == "--seed") {
+      const unsigned long long n = std::strtoull(value.c_str(), &end, 10);
+      if (value.empty() || value[0] == '-' || *end != '\0') return refuse("--seed takes a whole number, not " + value);
+      seed = n;
+    } else {
+      return refuse("unknown option " + arg);
+    }
+  }
+  if (output.empty()) return refuse("--output is required");
+  if (!grid_path.empty()) {
+    if (!points_path.empty()) return refuse("give one of --points FILE, --grid FILE");
+    if (has_radius == !radius_attribute.empty())
+      return refuse("--grid takes one of --radius R, --radius-attribute NAME");
+    return render_grid(grid_path, grid_name, vdb::PointDataRadii{radius, radius_attribute}, output, size);
+  }
+  if (!grid_name.empty() || !radius_attribute.empty())
+    return refuse("--grid-name and --radius-attribute are for --grid");
+  PointFile points;
+  std::string error;
+  if (points_path.empty()) {
+    built_in_scene(seed, points);
+  } else if (!read_point_file(points_path, has_radius, radius, points, error)) {
+    return refuse(error);
+  }
+  if (points.size() == 0) return refuse(points_path + ": no points");
+  ::openvdb::initialize();
+  const auto transform = ::openvdb::math::Transform::createLinearTransform(1.0);
+  const auto grid = ::openvdb::tools::createPointIndexGrid<::openvdb::tools::PointIndexGrid>(points, *transform);
+  const vdb::PointRadii radii{radius, points.radii.empty() ? nullptr : &points.radii};
+  const vdb::PointIndexSpheres<PointFile> spheres(*grid, points, radii);
+  if (spheres.error() != vdb::PointSetError::none)
+    return refuse((points_path.empty() ? std::string("built-in scene") : points_path) + ": " +
+                  vdb::describe(spheres.error()));
+
+  return render(spheres, points.size(), points_path.empty() ? "built-in, seed " + std::to_string(seed) : points_path,
+                output, size);
 }
 
 }  // namespace celldda::tool

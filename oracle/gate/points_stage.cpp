@@ -1,6 +1,6 @@
 // The points stage (points_stage.hpp): the point-clusters scene built in memory, three radius
-// sets over its points, seeded world rays from near one point towards another, every point
-// query against the brute force.
+// sets over its PointIndexGrid's points and two over its PointDataGrid's, seeded world rays
+// from near one point towards another, every point query against the brute force.
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -11,10 +11,14 @@
 #include <vector>
 
 #include <openvdb/openvdb.h>
+#include <openvdb/points/PointAttribute.h>
+#include <openvdb/points/PointConversion.h>
 
+#include "celldda_openvdb/point_data_hits.hpp"
 #include "celldda_openvdb/point_index_hits.hpp"
 #include "celldda_scenes/scenes.hpp"
 #include "points_stage.hpp"
+#include "support/point_data_reference.hpp"
 #include "support/point_hits_check.hpp"
 
 namespace celldda::gate {
@@ -76,6 +80,58 @@ Ray<double> stage_ray(std::mt19937_64& random, const std::vector<openvdb::Vec3d>
   return ray;
 }
 
+// o.rays seeded rays of one set, each query checked against the brute force over `balls`.
+template <class Scene>
+void check_rays(const PointsStageOptions& o, std::mt19937_64& random, const std::vector<openvdb::Vec3d>& positions,
+                const Scene& scene, const std::vector<oracle::points::Ball>& balls, PointsRow& row,
+                PointsStageResult& result) {
+  for (std::uint64_t n = 0; n < o.rays; ++n) {
+    const Ray<double> ray = stage_ray(random, positions);
+    const testing::PointHitsCheck check = testing::check_point_hits(scene, balls, ray);
+    ++row.rays;
+    row.rays_hit += !check.expected.empty();
+    row.hits += check.expected.size();
+    if (check.difference.empty()) continue;
+    ++row.differences;
+    if (result.failures.size() < o.printed)
+      result.failures.push_back("points stage: " + row.grid + ", " + row.radii + " ray " + std::to_string(n) +
+                                ": " + hex_ray(ray) + "\n  " + check.difference +
+                                "\n  reproduce: celldda-gate --point-rays " + std::to_string(n + 1) +
+                                " --seed " + std::to_string(o.seed));
+  }
+}
+
+// The same points as the scene's PointDataGrid (its float positions, each point at its exact
+// T + s (v + w)): one uniform radius, and per-point radii from a "pscale" attribute. The
+// reference reads the grid through OpenVDB (tests/support/point_data_reference.hpp).
+void run_point_data_sets(const PointsStageOptions& o, scenes::PointClusters& clusters, PointsStageResult& result) {
+  namespace pts = openvdb::points;
+  std::mt19937_64 random(o.seed * 0x9E3779B97F4A7C15ull + 3);
+  std::vector<float> pscale;
+  for (std::size_t n = 0; n < clusters.positions.size(); ++n)
+    pscale.push_back(static_cast<float>(per_point_choices[random() % 6] * voxel));
+  pts::appendAttribute<float>(clusters.points->tree(), "pscale");
+  pts::populateAttribute(clusters.points->tree(), clusters.index->tree(), "pscale",
+                         pts::PointAttributeVector<float>(pscale));
+  const std::vector<RadiusSet> sets{{"uniform 0.5 voxel", 0.5, false}, {"pscale, 0 to 2.5 voxels", 0, true}};
+  for (const RadiusSet& set : sets) {
+    const vdb::PointDataRadii radii{set.uniform * voxel, set.per_point ? "pscale" : ""};
+    const vdb::PointDataSpheres spheres(*clusters.points, radii);
+    if (spheres.error() != vdb::PointSetError::none) {
+      result.setup_error = "PointDataGrid, " + set.name + ": " + vdb::describe(spheres.error());
+      return;
+    }
+    PointsRow row;
+    row.grid = "PointDataGrid";
+    row.radii = set.name;
+    row.points = spheres.point_count();
+    row.reach = *std::max_element(spheres.reach().begin(), spheres.reach().end());
+    check_rays(o, random, clusters.positions, spheres.scene(),
+               testing::point_data_reference_balls(*clusters.points, radii.uniform, radii.attribute), row, result);
+    result.rows.push_back(row);
+  }
+}
+
 }  // namespace
 
 PointsStageResult run_points_stage(const PointsStageOptions& o) {
@@ -110,25 +166,14 @@ PointsStageResult run_points_stage(const PointsStageOptions& o) {
     std::vector<points::Sphere> balls;
     for (std::uint64_t n = 0; n < points.size(); ++n) balls.push_back(spheres.ball(n));
     PointsRow row;
+    row.grid = "PointIndexGrid";
     row.radii = sets[s].name;
     row.points = points.size();
     row.reach = *std::max_element(spheres.reach().begin(), spheres.reach().end());
-    for (std::uint64_t n = 0; n < o.rays; ++n) {
-      const Ray<double> ray = stage_ray(random, clusters.positions);
-      const testing::PointHitsCheck check = testing::check_point_hits(spheres.scene(), balls, ray);
-      ++row.rays;
-      row.rays_hit += !check.expected.empty();
-      row.hits += check.expected.size();
-      if (check.difference.empty()) continue;
-      ++row.differences;
-      if (result.failures.size() < o.printed)
-        result.failures.push_back("points stage: " + sets[s].name + " ray " + std::to_string(n) + ": " +
-                                  hex_ray(ray) + "\n  " + check.difference +
-                                  "\n  reproduce: celldda-gate --point-rays " + std::to_string(n + 1) +
-                                  " --seed " + std::to_string(o.seed));
-    }
+    check_rays(o, random, clusters.positions, spheres.scene(), testing::reference_balls(balls), row, result);
     result.rows.push_back(row);
   }
+  if (result.setup_error.empty()) run_point_data_sets(o, clusters, result);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

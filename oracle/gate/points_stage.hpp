@@ -1,7 +1,7 @@
 // The gate's points stage: the library's point queries (celldda/points/point_hits.hpp: first
-// hit, every hit in order, any hit) on the built-in point-clusters scene (tools/scenes: its
-// PointIndexGrid and its points, default size and seed), through the OpenVDB adapter
-// (celldda_openvdb/point_index_hits.hpp), in world space through a transform whose voxel size
+// hit, every hit in order, any hit) on the built-in point-clusters scene (tools/scenes, default
+// size and seed): its PointIndexGrid with its points (celldda_openvdb/point_index_hits.hpp) and
+// its PointDataGrid (point_data_hits.hpp), in world space through a transform whose voxel size
 // and translation are not powers of two, for uniform and per-point radii, each ray compared
 // with the brute force over every point (tests/support/point_hits_check.hpp, CGAL's CORE::Expr).
 // This header is free of OpenVDB: points_stage.cpp is built with the tree stage
@@ -23,6 +23,7 @@ struct PointsStageOptions {
 
 /// One radius set's counts.
 struct PointsRow {
+  std::string grid;              ///< PointIndexGrid (with the point array) or PointDataGrid
   std::string radii;             ///< how the balls' radii were chosen
   std::uint64_t points = 0;      ///< balls in the set
   std::uint64_t rays = 0;

@@ -72,7 +72,8 @@ if(TARGET celldda_scenes AND TARGET celldda_oracle_trees)
         --tree-corrupt ${query})
   endforeach()
 
-  # The points stage, short: three radius sets on the point-clusters scene, a few rays each.
+  # The points stage, short: the point-clusters scene's five sets (three on its PointIndexGrid,
+  # two on its PointDataGrid), a few rays each.
   add_test(NAME gate.points.scene_agrees
     COMMAND $<TARGET_FILE:celldda-gate> --rays 0 --tree-rays 0 --point-rays 40 --threads 2 --quiet
       --out ${out}/points)

@@ -1,8 +1,8 @@
 // Ray hits on a PointDataGrid's points (celldda_openvdb/point_data_hits.hpp) against the brute
-// force of tests/support/point_hits_check.hpp. The reference balls are read here from the grid
-// with OpenVDB's own API (each voxel's points, "P" decoded by an AttributeHandle) and their
-// centres T + s (v + w) formed exactly by the CORE reference of oracle/points: nothing of the
-// adapter's reading or of grid_point_center.hpp is used. Every position codec OpenVDB has for
+// force of tests/support/point_hits_check.hpp. The reference balls are read from the grid with
+// OpenVDB's own API (tests/support/point_data_reference.hpp) and their centres T + s (v + w)
+// formed exactly by the CORE reference of oracle/points: nothing of the adapter's reading or of
+// grid_point_center.hpp is used. Every position codec OpenVDB has for
 // Vec3f; radii uniform and from a "pscale" attribute; maps uniform, anisotropic, translated.
 #include <gtest/gtest.h>
 
@@ -10,7 +10,6 @@
 #include <cstdint>
 #include <cstdio>
 #include <limits>
-#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -24,6 +23,7 @@
 #include "celldda/points/point_hits.hpp"
 #include "celldda_openvdb/point_data_hits.hpp"
 #include "support/boundary_coordinates.hpp"
+#include "support/point_data_reference.hpp"
 #include "support/point_hits_check.hpp"
 
 namespace celldda::vdb {
@@ -97,36 +97,6 @@ pts::PointDataGrid::Ptr grid_of(const Scene& scene, const math::Transform& trans
   return grid;
 }
 
-// The reference balls, in the grid's order: leaves in tree order, points in attribute order.
-// T and s are the grid's own (OpenVDB may store a scale one ulp from the one it was given, as
-// it does for 0.3): index 0's world position and the voxel size, read through OpenVDB.
-std::vector<oracle::points::Ball> reference_balls(const pts::PointDataGrid& grid, const Scene& scene) {
-  const ::openvdb::Vec3d origin = grid.transform().indexToWorld(::openvdb::Vec3d(0, 0, 0));
-  const ::openvdb::Vec3d voxel_size = grid.voxelSize();
-  std::vector<oracle::points::Ball> balls;
-  for (auto leaf = grid.tree().cbeginLeaf(); leaf; ++leaf) {
-    const pts::AttributeHandle<::openvdb::Vec3f> positions(leaf->constAttributeArray("P"));
-    std::unique_ptr<pts::AttributeHandle<float>> radii;
-    if (!scene.radii.empty()) radii.reset(new pts::AttributeHandle<float>(leaf->constAttributeArray("pscale")));
-    for (auto voxel = leaf->cbeginValueAll(); voxel; ++voxel) {
-      const ::openvdb::Coord ijk = voxel.getCoord();
-      for (auto point = leaf->beginIndexVoxel(ijk); point; ++point) {
-        oracle::points::Ball ball;
-        ball.center = {origin[0], origin[1], origin[2]};
-        ball.scale = {voxel_size[0], voxel_size[1], voxel_size[2]};
-        const ::openvdb::Vec3f w = positions.get(*point);
-        for (int a = 0; a < 3; ++a) {
-          ball.voxel[a] = ijk[a];
-          ball.offset[a] = w[a];
-        }
-        ball.radius = radii ? radii->get(*point) : scene.uniform_radius;
-        balls.push_back(ball);
-      }
-    }
-  }
-  return balls;
-}
-
 Ray<double> random_ray(std::mt19937_64& random, const Scene& scene, const MapCase& setup) {
   Ray<double> ray;
   std::uniform_real_distribution<double> unit(-1, 1);
@@ -166,7 +136,8 @@ void check_codec(const char* codec, std::mt19937_64& random, Tally& tally) {
       const PointDataSpheres spheres(*grid, PointDataRadii{scene.uniform_radius, scene.radii.empty() ? "" : "pscale"});
       const std::string where = std::string(codec) + ", " + setup.name + ", trial " + std::to_string(trial);
       ASSERT_EQ(spheres.error(), PointSetError::none) << where << ": " << describe(spheres.error());
-      const std::vector<oracle::points::Ball> balls = reference_balls(*grid, scene);
+      const std::vector<oracle::points::Ball> balls = testing::point_data_reference_balls(
+          *grid, scene.uniform_radius, scene.radii.empty() ? "" : "pscale");
       ASSERT_EQ(spheres.point_count(), balls.size()) << where;
       ASSERT_EQ(balls.size(), scene.positions.size()) << where;
       for (std::uint64_t n = 0; n < balls.size(); ++n) tally.tails += points::has_center_tail(spheres.ball(n));

@@ -203,6 +203,7 @@ endif()
 if(TARGET celldda_scenes AND TARGET celldda_oracle_trees AND TARGET celldda_oracle_points)
   add_executable(celldda_hit_grid_check hit_grid_check.cpp)
   target_link_libraries(celldda_hit_grid_check PRIVATE celldda::openvdb celldda_oracle_points celldda_project_options)
+  target_include_directories(celldda_hit_grid_check PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   set(hit_grid_cases
     "sphere|points|world|0.3"
     "sphere|points|world|0.15"
@@ -313,7 +314,8 @@ if(PNG_FOUND)
   tool_test(render_slice_help 0 ARGS render --slice --help
     MATCH "--ray.*--precision float.double.*--cells N.*--pixels-per-cell P.*--output FILE")
   tool_test(help_lists_render 0 ARGS --help MATCH "render   --slice")
-  # `celldda render` (points, built with OpenVDB too): the built-in scene and a points file; the
+  # `celldda render` (points, built with OpenVDB too): the built-in scene, a points file and a
+  # PointDataGrid file; the
   # celldda panel must equal, pixel by pixel, the first hit of a brute force over every ball,
   # and the node DDA must be seen to clip (missed pixels); the picture read back whole.
   if(TARGET celldda_scenes)
@@ -327,9 +329,24 @@ if(PNG_FOUND)
       COMMAND $<TARGET_FILE:celldda_png_read_check> ${points_dir}/built-in.png)
     set_tests_properties(tool.render_points.png_reads_back PROPERTIES DEPENDS tool.render_points.built_in
       PASS_REGULAR_EXPRESSION "^png 176 [0-9]+ colours ([2-9][0-9]|[0-9][0-9][0-9]+) rgb")
-    tool_test(render_points.grid_refused 2 ARGS render --grid x.vdb --output x.png MATCH "--grid is not supported yet")
+    tool_test(render_points.grid_without_radius 2 ARGS render --grid x.vdb --output x.png
+      MATCH "--grid takes one of --radius R, --radius-attribute NAME")
+    tool_test(render_points.grid_and_points 2 ARGS render --grid x.vdb --points y.txt --radius 1 --output x.png
+      MATCH "give one of --points FILE, --grid FILE")
+    if(TARGET celldda_oracle_trees)  # the grid tests' scene files (fixture grid_scenes)
+      # The sphere scene's PointDataGrid (voxel 0.5, translated): celldda's panel equals the
+      # brute force's pixel by pixel, and the node DDA clips.
+      tool_test(render_points.grid 0 ARGS render --size 40 --grid ${scenes}/sphere.vdb --radius 0.3
+        --output ${points_dir}/grid.png
+        MATCH "scene: .*sphere.vdb 'points', 288 points\nnode DDA +1600 rays, [0-9]+ rays/s, [0-9]+ hits; of the brute force's hits: [1-9][0-9]* missed[^\n]*\nseed, float[^\n]*\ncelldda +1600 rays, [0-9]+ rays/s, [0-9]+ hits; of the brute force's hits: 0 missed, 0 on another ball\n")
+      tool_test(render_points.grid_not_points 2 ARGS render --grid ${scenes}/fog.vdb --radius 1 --output x.png
+        MATCH "the grid 'density' is Tree_float_5_4_3, not a PointDataGrid")
+      set_tests_properties(tool.render_points.grid tool.render_points.grid_not_points
+        PROPERTIES FIXTURES_REQUIRED grid_scenes)
+    endif()
     tool_test(render_points.no_output 2 ARGS render --size 40 MATCH "--output is required")
     tool_test(render_points.bad_size 2 ARGS render --size 9 --output x.png MATCH "--size takes 32 to 2048, not 9")
-    tool_test(render_points.help 0 ARGS render --help MATCH "node DDA.*seed, float.*celldda.*--points FILE.*--size N")
+    tool_test(render_points.help 0 ARGS render --help
+      MATCH "node DDA.*seed, float.*celldda.*--points FILE.*--grid FILE.*--radius-attribute NAME.*--size N")
   endif()
 endif()

@@ -1,7 +1,7 @@
 // The independent side of the `celldda hit --grid` tests: reads a PointDataGrid from an OpenVDB
-// file itself (through OpenVDB: each voxel's points, "P" decoded by an AttributeHandle, never
-// through the library's adapter), forms every ball about T + s (v + w) exactly with the CORE
-// reference of oracle/points, and checks the tool's answers for the rays against a brute force
+// file itself (through OpenVDB, tests/support/point_data_reference.hpp, never through the
+// library's adapter), forms every ball about T + s (v + w) exactly with the CORE reference of
+// oracle/points, and checks the tool's answers for the rays against a brute force
 // over every ball:
 //   celldda_hit_grid_check FILE GRID RADIUS first|all RAYS OUTPUT
 // RAYS: the rays the tool read, 'ox oy oz dx dy dz t0 t1' a line ('#' lines skipped), world
@@ -24,35 +24,11 @@
 
 #include "celldda/ray.hpp"
 #include "celldda_oracle_points/sphere_reference.hpp"
+#include "support/point_data_reference.hpp"
 
 namespace {
 
 namespace points = celldda::oracle::points;
-
-std::vector<points::Ball> balls_of(const openvdb::points::PointDataGrid& grid, double radius) {
-  const openvdb::Vec3d origin = grid.transform().indexToWorld(openvdb::Vec3d(0, 0, 0));
-  const openvdb::Vec3d voxel_size = grid.voxelSize();
-  std::vector<points::Ball> balls;
-  for (auto leaf = grid.tree().cbeginLeaf(); leaf; ++leaf) {
-    const openvdb::points::AttributeHandle<openvdb::Vec3f> positions(leaf->constAttributeArray("P"));
-    for (auto voxel = leaf->cbeginValueAll(); voxel; ++voxel) {
-      const openvdb::Coord ijk = voxel.getCoord();
-      for (auto point = leaf->beginIndexVoxel(ijk); point; ++point) {
-        points::Ball ball;
-        ball.center = {origin[0], origin[1], origin[2]};
-        ball.scale = {voxel_size[0], voxel_size[1], voxel_size[2]};
-        ball.radius = radius;
-        const openvdb::Vec3f w = positions.get(*point);
-        for (int a = 0; a < 3; ++a) {
-          ball.voxel[a] = ijk[a];
-          ball.offset[a] = w[a];
-        }
-        balls.push_back(ball);
-      }
-    }
-  }
-  return balls;
-}
 
 struct Answer {
   std::uint64_t id;
@@ -76,7 +52,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "no PointDataGrid '%s' in %s, or a query other than first, all\n", argv[2], argv[1]);
     return 2;
   }
-  const std::vector<points::Ball> balls = balls_of(*grid, radius);
+  const std::vector<points::Ball> balls = celldda::testing::point_data_reference_balls(*grid, radius);
   std::ifstream ray_file(argv[5]), output_file(argv[6]);
   std::vector<std::vector<Answer>> answers;  // per ray, the tool's hits
   std::vector<bool> refused;                 // per ray, answered 'error'
