@@ -198,6 +198,11 @@ def points_corpus():
               points_case_bytes(map_byte, 3 + map_byte % 5, points, rays))
     write("fuzz_points_vs_bruteforce", "per-point-radii",
           points_case_bytes(2, 0, points, rays, radii=[0, 1, 2, 3, 4, 5, 6, 7]))
+    # Grid points (map byte 20 to 39): each point a voxel and a float offset, the centre
+    # T + s (v + w) exact, for the maps whose scale or translation makes it need a tail.
+    for map_byte in (22, 27, 32, 37, 39):
+        write("fuzz_points_vs_bruteforce", f"grid-points-map{map_byte}",
+              points_case_bytes(map_byte, 3 + map_byte % 5, points, rays))
     nan = float("nan")
     invalid = [
         ((nan, 0.0, 0.0), (1.0, 0.0, 0.0), None, None),

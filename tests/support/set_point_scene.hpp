@@ -1,11 +1,13 @@
 // Test support: a point scene (celldda/points/point_hits.hpp) held in ordered sets, with no
-// grid library: each point bucketed in its exact cell (world::locate), and a reach view that
+// grid library: each point bucketed in its exact cell (world::locate), or, for grid points, in
+// its voxel as a PointDataGrid holds it; and a reach view that
 // is a SetTree holding every voxel within the reach of a nonempty bucket. The fuzz target and
 // the properties walk it; their reference is a brute force over the points, not this.
 #pragma once
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -46,19 +48,32 @@ class SetPointScene {
       buckets_[cell].push_back(n);
       largest = std::max(largest, balls[n].radius);
     }
-    if (!points::reach_of(largest, map, 0, reach_)) return false;
-    for (const auto& [cell, ids] : buckets_)
-      for (std::int64_t i = -reach_[0]; i <= reach_[0]; ++i)
-        for (std::int64_t j = -reach_[1]; j <= reach_[1]; ++j)
-          for (std::int64_t k = -reach_[2]; k <= reach_[2]; ++k) {
-            const std::array<std::int64_t, 3> v{cell[0] + i, cell[1] + j, cell[2] + k};
-            bool in_range = true;
-            for (std::int64_t x : v) in_range = in_range && x >= INT32_MIN && x <= INT32_MAX;
-            if (in_range)
-              reach_tree_.add_voxel({static_cast<std::int32_t>(v[0]), static_cast<std::int32_t>(v[1]),
-                                     static_cast<std::int32_t>(v[2])});
-          }
-    return true;
+    return grow_reach(largest, 0);
+  }
+
+  /// Buckets grid points as a PointDataGrid does: ball n in voxel voxels[n], its float offset
+  /// offsets[n] putting it displacement floor(w + 1/2) cells away (the reach allows for it).
+  /// False, as the adapter's set-up refuses, when a ball is outside the sphere domain or the
+  /// reach is too large.
+  bool build_grid_points(const std::vector<points::Sphere>& balls, const std::vector<std::array<std::int32_t, 3>>& voxels,
+                         const std::vector<std::array<float, 3>>& offsets, const world::AxisMap& map) {
+    balls_ = balls;
+    map_ = map;
+    double largest = 0;
+    std::int64_t displacement = 0;
+    const Ray<double> unit_ray{{0, 0, 0}, {1, 0, 0}, 0, 1};  // in the domain: only the ball is judged
+    for (std::uint64_t n = 0; n < balls.size(); ++n) {
+      if (points::check_sphere_query(unit_ray, balls[n]) != points::SphereError::none) return false;
+      for (int a = 0; a < 3; ++a) {
+        // The exact cell of v + w is v + floor(w + 1/2), computed without rounding w + 1/2.
+        const double w = offsets[n][a], below = std::floor(w);
+        const double moved = below + (w - below >= 0.5 ? 1 : 0);
+        displacement = std::max<std::int64_t>(displacement, static_cast<std::int64_t>(std::fabs(moved)));
+      }
+      buckets_[voxels[n]].push_back(n);
+      largest = std::max(largest, balls[n].radius);
+    }
+    return grow_reach(largest, displacement);
   }
 
   /// The buckets of point_hits.hpp: the scene is its own cursor (it caches nothing).
@@ -79,6 +94,23 @@ class SetPointScene {
   std::size_t bucket_count() const { return buckets_.size(); }
 
  private:
+  // The reach of the largest radius and the displacement, and the reach view around the buckets.
+  bool grow_reach(double largest, std::int64_t displacement) {
+    if (!points::reach_of(largest, map_, displacement, reach_)) return false;
+    for (const auto& [cell, ids] : buckets_)
+      for (std::int64_t i = -reach_[0]; i <= reach_[0]; ++i)
+        for (std::int64_t j = -reach_[1]; j <= reach_[1]; ++j)
+          for (std::int64_t k = -reach_[2]; k <= reach_[2]; ++k) {
+            const std::array<std::int64_t, 3> v{cell[0] + i, cell[1] + j, cell[2] + k};
+            bool in_range = true;
+            for (std::int64_t x : v) in_range = in_range && x >= INT32_MIN && x <= INT32_MAX;
+            if (in_range)
+              reach_tree_.add_voxel({static_cast<std::int32_t>(v[0]), static_cast<std::int32_t>(v[1]),
+                                     static_cast<std::int32_t>(v[2])});
+          }
+    return true;
+  }
+
   std::vector<points::Sphere> balls_;
   world::AxisMap map_;
   std::map<Index3, std::vector<std::uint64_t>> buckets_;
