@@ -1,5 +1,5 @@
 // celldda-bench-points: ray hits on point sets (issue 9), each point a ball of radius 1/2
-// voxel, N = 10^4, 10^5, 10^6 points uniform in a cube of 8 N voxels (voxel size 1), rays from
+// voxel, N = 10^4 to 10^7 points uniform in a cube of 8 N voxels (voxel size 1), rays from
 // outside aimed at random points. Named as celldda-bench's benchmarks:
 //   hit-first/<implementation>/cell/<precision>/points-<N>   counter rays_per_s
 //   hit-any/<implementation>/cell/<precision>/points-<N>
@@ -12,12 +12,17 @@
 //                  stopping at the first voxel with a hit;
 //   embree         Embree 3's RTC_GEOMETRY_TYPE_SPHERE_POINT (float), one thread, its BVH built
 //                  once before timing (the build time is reported beside);
-//   brute-force    every ball by celldda's exact test (10^4 points, the first 500 rays).
+//   brute-force    every ball by celldda's exact test (10^4 points, the first 500 rays);
+// and on a PointDataGrid of the same positions (float offsets, OpenVDB's default codec):
+//   celldda-pointdata        celldda's first_hit and any_hit (celldda_openvdb/point_data_hits.hpp),
+//                            each point at its exact position T + s (v + w);
+//   openvdb-recipe-pointdata the recipe as above, each voxel's points through an
+//                            AttributeHandle<Vec3f>, the position ijk + w in double.
 // After the timings, a table: per scene and implementation, rays with a hit, and against the
-// reference (celldda's first hit, itself checked against the brute force on 10^4 points) the
-// rays missed, the hits where there is none, the wrong first hits, and bytes per point.
-// Flags besides Google Benchmark's: --seed=N (printed), --quick (10^4 and 10^5 points, fewer
-// rays).
+// reference (celldda's first hit on the same grid kind, itself checked against the brute force
+// on 10^4 points for the PointIndexGrid) the rays missed, the hits where there is none, the
+// wrong first hits, and bytes per point. Flags besides Google Benchmark's: --seed=N (printed),
+// --quick (10^4 and 10^5 points, fewer rays).
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -25,6 +30,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <map>
 #include <memory>
 #include <optional>
 #include <random>
@@ -35,9 +41,12 @@
 #include <openvdb/math/DDA.h>
 #include <openvdb/math/Ray.h>
 #include <openvdb/openvdb.h>
+#include <openvdb/points/PointConversion.h>
+#include <openvdb/points/PointDataGrid.h>
 #include <openvdb/tools/PointIndexGrid.h>
 
 #include "celldda/points/point_hits.hpp"
+#include "celldda_openvdb/point_data_hits.hpp"
 #include "celldda_openvdb/point_index_hits.hpp"
 #include "points_embree.hpp"
 
@@ -65,6 +74,10 @@ struct PointScene {
   PointList list;
   openvdb::tools::PointIndexGrid::Ptr grid;
   std::unique_ptr<vdb::PointIndexSpheres<PointList>> spheres;
+  openvdb::points::PointDataGrid::Ptr data_grid;  // the same positions, OpenVDB's float offsets
+  std::unique_ptr<vdb::PointDataSpheres> data_spheres;
+  double data_setup_seconds = 0;
+  std::map<const void*, std::uint64_t> leaf_first_id;  // the recipe's ids: each leaf's first point
   std::unique_ptr<EmbreeSpheres> embree;
   std::vector<Ray<double>> rays;
   double celldda_setup_seconds = 0;
@@ -85,6 +98,20 @@ std::unique_ptr<PointScene> make_scene(std::size_t count, std::size_t ray_count,
   const auto start = std::chrono::steady_clock::now();
   scene->spheres = std::make_unique<vdb::PointIndexSpheres<PointList>>(*scene->grid, scene->list, vdb::PointRadii{radius});
   scene->celldda_setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  scene->data_grid = openvdb::points::createPointDataGrid<openvdb::points::NullCodec, openvdb::points::PointDataGrid>(
+      *scene->grid, scene->list, *transform);
+  std::uint64_t first_id = 0;
+  for (auto leaf = scene->data_grid->tree().cbeginLeaf(); leaf; ++leaf) {
+    scene->leaf_first_id[&*leaf] = first_id;
+    first_id += leaf->pointCount();
+  }
+  const auto data_start = std::chrono::steady_clock::now();
+  scene->data_spheres = std::make_unique<vdb::PointDataSpheres>(*scene->data_grid, vdb::PointDataRadii{radius, ""});
+  scene->data_setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - data_start).count();
+  if (scene->spheres->error() != vdb::PointSetError::none || scene->data_spheres->error() != vdb::PointSetError::none) {
+    std::fprintf(stderr, "%s: celldda refused the scene\n", scene->name.c_str());
+    std::exit(2);
+  }
   scene->embree = std::make_unique<EmbreeSpheres>(scene->positions, scene->radii);
   const openvdb::CoordBBox box = scene->grid->evalActiveVoxelBoundingBox();  // once, as a user would
   scene->recipe_bounds = openvdb::BBoxd(box.min().asVec3d(), box.max().asVec3d() + openvdb::Vec3d(1, 1, 1));
@@ -149,6 +176,56 @@ std::int64_t recipe_first_hit(const PointScene& scene, const Ray<double>& ray) {
   return -1;
 }
 
+// The recipe on the PointDataGrid: the same DDA, each voxel's points through an
+// AttributeHandle bound to its leaf (as OpenVDB's examples read positions), the position
+// ijk + w in double; the hit's index in the grid's order, or -1.
+std::int64_t recipe_pointdata_first_hit(const PointScene& scene, const Ray<double>& ray) {
+  using RayT = openvdb::math::Ray<double>;
+  using Leaf = openvdb::points::PointDataTree::LeafNodeType;
+  const openvdb::Vec3d offset(0.5, 0.5, 0.5);
+  const openvdb::Vec3d origin(ray.origin[0], ray.origin[1], ray.origin[2]);
+  const openvdb::Vec3d direction(ray.direction[0], ray.direction[1], ray.direction[2]);
+  RayT shifted(origin + offset, direction, ray.t0, ray.t1);
+  if (!shifted.clip(scene.recipe_bounds)) return -1;
+  openvdb::math::DDA<RayT, 0> dda(shifted);
+  openvdb::tree::ValueAccessor<const openvdb::points::PointDataTree> accessor(scene.data_grid->tree());
+  const Leaf* bound = nullptr;
+  std::optional<openvdb::points::AttributeHandle<openvdb::Vec3f>> positions;
+  const double a = direction.dot(direction);
+  do {
+    const openvdb::Coord ijk = dda.voxel();
+    const Leaf* leaf = accessor.probeConstLeaf(ijk);
+    if (leaf == nullptr) continue;
+    const openvdb::Index voxel = Leaf::coordToOffset(ijk);
+    const openvdb::Index end = static_cast<openvdb::Index>(leaf->getValue(voxel));
+    const openvdb::Index begin = voxel == 0 ? 0 : static_cast<openvdb::Index>(leaf->getValue(voxel - 1));
+    if (begin == end) continue;
+    if (leaf != bound) {
+      bound = leaf;
+      positions.emplace(leaf->constAttributeArray("P"));
+    }
+    std::int64_t best = -1;
+    double best_t = 0;
+    for (openvdb::Index i = begin; i < end; ++i) {
+      const openvdb::Vec3d c = ijk.asVec3d() + openvdb::Vec3d(positions->get(i));
+      const openvdb::Vec3d oc = origin - c;
+      const double b = oc.dot(direction), cc = oc.dot(oc) - radius * radius;
+      const double disc = b * b - a * cc;
+      if (disc < 0) continue;
+      const double s = std::sqrt(disc);
+      double t = (-b - s) / a;
+      if (t < ray.t0 && (-b + s) / a >= ray.t0) t = ray.t0;  // the ray starts inside
+      if (t < ray.t0 || t > ray.t1) continue;
+      if (best < 0 || t < best_t) {
+        best = static_cast<std::int64_t>(scene.leaf_first_id.at(leaf) + i);
+        best_t = t;
+      }
+    }
+    if (best >= 0) return best;
+  } while (dda.step());
+  return -1;
+}
+
 std::int64_t brute_first_hit(const PointScene& scene, const Ray<double>& ray) {
   std::int64_t best = -1;
   points::SphereEntry best_entry;
@@ -174,12 +251,24 @@ bool celldda_any_hit(const PointScene& scene, const Ray<double>& ray) {
   return points::any_hit(scene.spheres->scene(), ray).has_value();
 }
 
+std::int64_t celldda_pointdata_first_hit(const PointScene& scene, const Ray<double>& ray) {
+  const std::optional<points::PointHit> hit = points::first_hit(scene.data_spheres->scene(), ray);
+  return hit ? static_cast<std::int64_t>(hit->id) : -1;
+}
+
+bool celldda_pointdata_any_hit(const PointScene& scene, const Ray<double>& ray) {
+  return points::any_hit(scene.data_spheres->scene(), ray).has_value();
+}
+
 using FirstHit = std::int64_t (*)(const PointScene&, const Ray<double>&);
 using AnyHit = bool (*)(const PointScene&, const Ray<double>&);
 
 std::int64_t embree_first_hit(const PointScene& scene, const Ray<double>& ray) { return scene.embree->first_hit(ray); }
 bool embree_any_hit(const PointScene& scene, const Ray<double>& ray) { return scene.embree->any_hit(ray); }
 bool recipe_any_hit(const PointScene& scene, const Ray<double>& ray) { return recipe_first_hit(scene, ray) >= 0; }
+bool recipe_pointdata_any_hit(const PointScene& scene, const Ray<double>& ray) {
+  return recipe_pointdata_first_hit(scene, ray) >= 0;
+}
 
 struct Method {
   const char* name;
@@ -187,13 +276,16 @@ struct Method {
   FirstHit first;
   AnyHit any;
   bool small_scenes_only;
+  bool on_point_data;  // ids in the PointDataGrid's order, checked against celldda-pointdata
 };
 
 const Method methods[] = {
-    {"celldda", "double", celldda_first_hit, celldda_any_hit, false},
-    {"openvdb-recipe", "double", recipe_first_hit, recipe_any_hit, false},
-    {"embree", "float", embree_first_hit, embree_any_hit, false},
-    {"brute-force", "double", brute_first_hit, nullptr, true},
+    {"celldda", "double", celldda_first_hit, celldda_any_hit, false, false},
+    {"openvdb-recipe", "double", recipe_first_hit, recipe_any_hit, false, false},
+    {"embree", "float", embree_first_hit, embree_any_hit, false, false},
+    {"brute-force", "double", brute_first_hit, nullptr, true, false},
+    {"celldda-pointdata", "double", celldda_pointdata_first_hit, celldda_pointdata_any_hit, false, true},
+    {"openvdb-recipe-pointdata", "double", recipe_pointdata_first_hit, recipe_pointdata_any_hit, false, true},
 };
 
 std::size_t rays_for(const Method& m, const PointScene& scene) {
@@ -235,10 +327,14 @@ void print_answers(const std::vector<std::unique_ptr<PointScene>>& scenes) {
               "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
   for (const auto& scene : scenes) {
     const std::size_t points = scene->positions.size();
-    std::vector<std::int64_t> reference;
-    for (const Ray<double>& ray : scene->rays) reference.push_back(celldda_first_hit(*scene, ray));
+    std::vector<std::int64_t> index_reference, data_reference;
+    for (const Ray<double>& ray : scene->rays) {
+      index_reference.push_back(celldda_first_hit(*scene, ray));
+      data_reference.push_back(celldda_pointdata_first_hit(*scene, ray));
+    }
     for (const Method& m : methods) {
       if (m.small_scenes_only && points > 10000) continue;
+      const std::vector<std::int64_t>& reference = m.on_point_data ? data_reference : index_reference;
       const std::size_t count = rays_for(m, *scene);
       std::uint64_t with_hit = 0, missed = 0, spurious = 0, wrong = 0, any_missed = 0, any_spurious = 0;
       for (std::size_t r = 0; r < count; ++r) {
@@ -259,6 +355,11 @@ void print_answers(const std::vector<std::unique_ptr<PointScene>>& scenes) {
         setup = scene->celldda_setup_seconds;
       } else if (std::strcmp(m.name, "openvdb-recipe") == 0) {
         bytes = static_cast<double>(scene->grid->memUsage());
+      } else if (std::strcmp(m.name, "celldda-pointdata") == 0) {
+        bytes = static_cast<double>(scene->data_grid->memUsage() + scene->data_spheres->reach_tree_bytes());
+        setup = scene->data_setup_seconds;
+      } else if (std::strcmp(m.name, "openvdb-recipe-pointdata") == 0) {
+        bytes = static_cast<double>(scene->data_grid->memUsage());
       } else if (std::strcmp(m.name, "embree") == 0) {
         bytes = static_cast<double>(scene->embree->bytes());
         setup = scene->embree->build_seconds();
@@ -271,7 +372,9 @@ void print_answers(const std::vector<std::unique_ptr<PointScene>>& scenes) {
     }
   }
   std::printf("\nbytes per point: the grid (and celldda's reach tree) or Embree's device memory, beside the "
-              "positions themselves; set-up: celldda's PointIndexSpheres, Embree's BVH build.\n");
+              "positions themselves (a PointDataGrid holds its own); set-up: celldda's PointIndexSpheres or "
+              "PointDataSpheres, Embree's BVH build. The -pointdata rows are checked against celldda-pointdata "
+              "(ids in the grid's order).\n");
 }
 
 }  // namespace
@@ -292,7 +395,7 @@ int main(int argc, char** argv) {
   openvdb::initialize();
   std::vector<std::unique_ptr<celldda::bench::PointScene>> scenes;
   const std::size_t ray_count = quick ? 2000 : 20000;
-  for (std::size_t count : {std::size_t{10000}, std::size_t{100000}, std::size_t{1000000}}) {
+  for (std::size_t count : {std::size_t{10000}, std::size_t{100000}, std::size_t{1000000}, std::size_t{10000000}}) {
     if (quick && count > 100000) continue;
     scenes.push_back(celldda::bench::make_scene(count, ray_count, seed));
   }
