@@ -6,12 +6,14 @@
 // Vec3f; radii uniform and from a "pscale" attribute; maps uniform, anisotropic, translated.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <openvdb/openvdb.h>
@@ -193,6 +195,37 @@ TEST(PointDataHits, TheFirstHitReportsTheExactEntry) {
   EXPECT_NEAR(first->t, 1.25, 1e-7);
   const auto never = points::first_hit(spheres.scene(), Ray<double>{{-1, 1, 0}, {1, 0, 0}, 0, 10});
   EXPECT_FALSE(never.has_value());
+}
+
+// Four threads query one set at once (each query its own cursor): every answer is the one a
+// single thread gets.
+TEST(PointDataHits, ThreadsShareOneSet) {
+  ::openvdb::initialize();
+  std::mt19937_64 random(20261220);
+  const MapCase setup = transforms()[2];
+  Scene scene = random_scene(random, setup);
+  scene.radii.clear();
+  scene.uniform_radius = setup.scale[0];
+  const pts::PointDataGrid::Ptr grid = grid_of<pts::NullCodec>(scene, *setup.transform);
+  const PointDataSpheres spheres(*grid, PointDataRadii{scene.uniform_radius, ""});
+  ASSERT_EQ(spheres.error(), PointSetError::none);
+  std::vector<Ray<double>> rays;
+  for (int r = 0; r < 400; ++r) rays.push_back(random_ray(random, scene, setup));
+  const auto answers = [&] {
+    std::vector<std::int64_t> ids;
+    for (const Ray<double>& ray : rays) {
+      const auto hit = points::first_hit(spheres.scene(), ray);
+      ids.push_back(hit ? static_cast<std::int64_t>(hit->id) : -1);
+    }
+    return ids;
+  };
+  const std::vector<std::int64_t> serial = answers();
+  std::vector<std::vector<std::int64_t>> parallel(4);
+  std::vector<std::thread> threads;
+  for (auto& result : parallel) threads.emplace_back([&result, &answers] { result = answers(); });
+  for (std::thread& t : threads) t.join();
+  for (const auto& result : parallel) EXPECT_EQ(result, serial);
+  EXPECT_GT(std::count_if(serial.begin(), serial.end(), [](std::int64_t id) { return id >= 0; }), 100);
 }
 
 TEST(PointDataHits, RefusesWhatItCannotTrace) {
