@@ -55,6 +55,17 @@ else()
   message(STATUS "celldda: Embree not found (libembree-dev): no celldda-bench-points")
 endif()
 
+# Instructions and branch mispredictions per step under callgrind (where the machine has no
+# hardware counters), from valgrind's client-request header.
+find_path(CELLDDA_CALLGRIND_INCLUDE valgrind/callgrind.h)
+if(CELLDDA_CALLGRIND_INCLUDE)
+  add_executable(celldda-bench-instructions instruction_counts.cpp)
+  target_include_directories(celldda-bench-instructions PRIVATE ${CELLDDA_CALLGRIND_INCLUDE})
+  target_link_libraries(celldda-bench-instructions PRIVATE celldda_bench_implementations celldda_project_options)
+else()
+  message(STATUS "celldda: valgrind/callgrind.h not found (valgrind): no celldda-bench-instructions")
+endif()
+
 add_executable(celldda-bench benchmarks.cpp)
 target_link_libraries(celldda-bench PRIVATE celldda_bench_implementations celldda_bench_trees celldda_project_options)
 

@@ -505,6 +505,9 @@ def main():
     parser.add_argument("--tree-errors", help="celldda-bench-tree-errors' JSON: the tree report")
     parser.add_argument("--out", required=True)
     parser.add_argument("--compiler", required=True)
+    parser.add_argument("--flags", default="", help="the compile flags, for the report's first line")
+    parser.add_argument("--instructions", default="",
+                        help="instructions.md beside the report (instructions per step under callgrind)")
     parser.add_argument("--compare", action="append", default=[], metavar="LABEL=BENCHMARKS.json")
     args = parser.parse_args()
     if not args.errors and not args.tree_errors:
@@ -540,11 +543,15 @@ def main():
     seed = errors_data["seed"] if errors_data else tree_report.data["seed"]
     md = [
         "# celldda benchmark report", "",
-        f"Compiler: {args.compiler}. Host: {context.get('host_name', '?')}, {context.get('num_cpus', '?')} CPUs "
+        f"Compiler: {args.compiler}" + (f", flags `{args.flags}`" if args.flags else "") +
+        f". Host: {context.get('host_name', '?')}, {context.get('num_cpus', '?')} CPUs "
         f"at {context.get('mhz_per_cpu', '?')} MHz, load average {context.get('load_avg', '?')} at the start. "
         f"Seed {seed}. The machine is shared: compare ratios, not absolute times.", "",
         "## Targets", "", *targets_table(targets), "",
     ]
+    if args.instructions:
+        md += [f"Instructions and mispredicted branches per step, counted by callgrind (this machine has no "
+               f"hardware counters): [{args.instructions}]({args.instructions}).", ""]
     if report is not None:
         repetitions = max(len(f["ns_per_step"]["repetitions"]) for f in times.values() if "ns_per_step" in f)
         md += [
