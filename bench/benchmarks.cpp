@@ -19,19 +19,13 @@
 
 #include <benchmark/benchmark.h>
 
+#include "benchmark_names.hpp"
 #include "implementations.hpp"
 #include "ray_sets.hpp"
 #include "tree_benchmarks.hpp"
 
 namespace celldda::bench {
 namespace {
-
-const char* convention_name(Convention c) { return c == Convention::cell ? "cell" : "node"; }
-
-template <class T>
-constexpr const char* precision_name() {
-  return std::is_same_v<T, float> ? "float" : "double";
-}
 
 // Per unit of `count`, in nanoseconds of CPU time.
 benchmark::Counter nanoseconds_per(std::uint64_t count) {
@@ -49,9 +43,7 @@ void register_precision(std::uint64_t seed, bool quick) {
   for (const Implementation<T>& implementation : implementations) {
     for (Convention convention : {Convention::cell, Convention::node}) {
       for (std::size_t s = 0; s < all_ray_sets.size(); ++s) {
-        const std::string name = std::string("step/") + implementation.name + "/" +
-                                 convention_name(convention) + "/" + precision_name<T>() + "/" +
-                                 ray_set_name(all_ray_sets[s]);
+        const std::string name = step_benchmark_name<T>(implementation.name, convention, all_ray_sets[s]);
         const std::vector<Ray<T>>* rays = &sets[s];
         const Implementation<T>* i = &implementation;
         benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& state) {
@@ -64,8 +56,7 @@ void register_precision(std::uint64_t seed, bool quick) {
           state.counters["entries_per_ray"] = static_cast<double>(entries) / static_cast<double>(traced);
         });
       }
-      const std::string name = std::string("setup/") + implementation.name + "/" +
-                               convention_name(convention) + "/" + precision_name<T>() + "/short";
+      const std::string name = setup_benchmark_name<T>(implementation.name, convention);
       const std::vector<Ray<T>>* rays = &sets[1];
       const Implementation<T>* i = &implementation;
       benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& state) {

@@ -14,23 +14,16 @@
 #include <cstdlib>
 #include <cstring>
 #include <string>
-#include <type_traits>
 #include <vector>
 
 #include <valgrind/callgrind.h>
 
+#include "benchmark_names.hpp"
 #include "implementations.hpp"
 #include "ray_sets.hpp"
 
 namespace celldda::bench {
 namespace {
-
-const char* convention_name(Convention c) { return c == Convention::cell ? "cell" : "node"; }
-
-template <class T>
-constexpr const char* precision_name() {
-  return std::is_same_v<T, float> ? "float" : "double";
-}
 
 void print_measurement(const std::string& name, std::uint64_t entries, std::size_t rays) {
   std::printf("%s entries %llu rays %zu\n", name.c_str(), static_cast<unsigned long long>(entries), rays);
@@ -42,16 +35,14 @@ void count_precision(std::uint64_t seed, bool quick) {
   for (RaySet set : all_ray_sets) sets.push_back(make_ray_set<T>(set, seed, quick));
   for (const Implementation<T>& implementation : all_implementations<T>()) {
     for (Convention convention : {Convention::cell, Convention::node}) {
-      const std::string suffix = std::string(implementation.name) + "/" + convention_name(convention) + "/" +
-                                 precision_name<T>() + "/";
       for (std::size_t s = 0; s < all_ray_sets.size(); ++s) {
-        const std::string name = "step/" + suffix + ray_set_name(all_ray_sets[s]);
+        const std::string name = step_benchmark_name<T>(implementation.name, convention, all_ray_sets[s]);
         CALLGRIND_ZERO_STATS;
         const std::uint64_t entries = implementation.traverse_all(sets[s], convention, max_entries);
         CALLGRIND_DUMP_STATS_AT(name.c_str());
         print_measurement(name, entries, sets[s].size());
       }
-      const std::string name = "setup/" + suffix + "short";
+      const std::string name = setup_benchmark_name<T>(implementation.name, convention);
       CALLGRIND_ZERO_STATS;
       const std::uint64_t set_up = implementation.set_up_all(sets[1], convention);
       CALLGRIND_DUMP_STATS_AT(name.c_str());

@@ -138,6 +138,21 @@ std::unique_ptr<PointScene> make_scene(std::size_t count, std::size_t ray_count,
   return scene;
 }
 
+// The recipe's sphere test, the double quadratic a user writes: the entry time in [t0, t1]
+// (t0 when the ray starts inside), or none. a = d . d.
+std::optional<double> recipe_entry(const openvdb::Vec3d& origin, const openvdb::Vec3d& direction, double a,
+                                   const openvdb::Vec3d& centre, const Ray<double>& ray) {
+  const openvdb::Vec3d oc = origin - centre;
+  const double b = oc.dot(direction), cc = oc.dot(oc) - radius * radius;
+  const double disc = b * b - a * cc;
+  if (disc < 0) return std::nullopt;
+  const double s = std::sqrt(disc);
+  double t = (-b - s) / a;
+  if (t < ray.t0 && (-b + s) / a >= ray.t0) t = ray.t0;  // the ray starts inside
+  if (t < ray.t0 || t > ray.t1) return std::nullopt;
+  return t;
+}
+
 // The recipe: see the header comment. The hit's index, or -1.
 std::int64_t recipe_first_hit(const PointScene& scene, const Ray<double>& ray) {
   using RayT = openvdb::math::Ray<double>;
@@ -158,17 +173,10 @@ std::int64_t recipe_first_hit(const PointScene& scene, const Ray<double>& ray) {
     double best_t = 0;
     for (const auto* index = begin; index != end; ++index) {
       const std::array<double, 3>& c = scene.positions[static_cast<std::uint32_t>(*index)];
-      const openvdb::Vec3d oc = origin - openvdb::Vec3d(c[0], c[1], c[2]);
-      const double b = oc.dot(direction), cc = oc.dot(oc) - radius * radius;
-      const double disc = b * b - a * cc;
-      if (disc < 0) continue;
-      const double s = std::sqrt(disc);
-      double t = (-b - s) / a;
-      if (t < ray.t0 && (-b + s) / a >= ray.t0) t = ray.t0;  // the ray starts inside
-      if (t < ray.t0 || t > ray.t1) continue;
-      if (best < 0 || t < best_t) {
+      const std::optional<double> t = recipe_entry(origin, direction, a, openvdb::Vec3d(c[0], c[1], c[2]), ray);
+      if (t && (best < 0 || *t < best_t)) {
         best = static_cast<std::uint32_t>(*index);
-        best_t = t;
+        best_t = *t;
       }
     }
     if (best >= 0) return best;
@@ -208,17 +216,10 @@ std::int64_t recipe_pointdata_first_hit(const PointScene& scene, const Ray<doubl
     double best_t = 0;
     for (openvdb::Index i = begin; i < end; ++i) {
       const openvdb::Vec3d c = ijk.asVec3d() + openvdb::Vec3d(positions->get(i));
-      const openvdb::Vec3d oc = origin - c;
-      const double b = oc.dot(direction), cc = oc.dot(oc) - radius * radius;
-      const double disc = b * b - a * cc;
-      if (disc < 0) continue;
-      const double s = std::sqrt(disc);
-      double t = (-b - s) / a;
-      if (t < ray.t0 && (-b + s) / a >= ray.t0) t = ray.t0;  // the ray starts inside
-      if (t < ray.t0 || t > ray.t1) continue;
-      if (best < 0 || t < best_t) {
+      const std::optional<double> t = recipe_entry(origin, direction, a, c, ray);
+      if (t && (best < 0 || *t < best_t)) {
         best = static_cast<std::int64_t>(scene.leaf_first_id.at(leaf) + i);
-        best_t = t;
+        best_t = *t;
       }
     }
     if (best >= 0) return best;
