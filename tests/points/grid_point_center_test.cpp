@@ -89,6 +89,30 @@ TEST(GridPointCenter, ATailAboveTwoToTheMinus52TimesTheCentreIsRefused) {
   EXPECT_EQ(check_sphere_query(Ray<double>{{0, 0, 0}, {1, 0, 0}, 0, 1}, ball), SphereError::center_tail);
 }
 
+// A tail with a zero before a nonzero component (not grid_point_center.hpp's order) means
+// the same centre: it is checked, widens the box and enters the polynomials all the same.
+// (Before, a leading zero hid the rest: the ball was decided about `center` alone.)
+TEST(GridPointCenter, ATailsZerosAnywhereAreIgnored) {
+  const world::AxisMap map = make_map({0.05, 0, 0}, {0.1, 0.1, 0.1});
+  const Sphere canonical = grid_point_ball(map, {1000, 0, 0}, {0.3f, 0, 0}, 0.01);
+  ASSERT_TRUE(has_center_tail(canonical));
+  Sphere shuffled = canonical;
+  shuffled.center_tail[0] = {0, canonical.center_tail[0][0], 0, canonical.center_tail[0][1]};
+  EXPECT_TRUE(has_center_tail(shuffled));
+  const oracle::points::Ball reference = reference_of(map, {1000, 0, 0}, {0.3f, 0, 0}, 0.01);
+  // Rays along x tangent-close to the ball's ends: the entry depends on the tail's bits.
+  for (double y : {0.0, 0.005, 0.00999999}) {
+    const Ray<double> ray{{90, y, 0}, {1, 0, 0}, 0, 20};
+    const SphereEntry a = sphere_entry(ray, canonical), b = sphere_entry(ray, shuffled);
+    ASSERT_EQ(a.hit, oracle::points::ball_meets_segment(ray, reference)) << y;
+    EXPECT_EQ(b.hit, a.hit) << y;
+    if (a.hit) {
+      EXPECT_TRUE(oracle::points::is_rounded_entry_time(ray, reference, b.t)) << y;
+      EXPECT_EQ(b.t, a.t) << y;
+    }
+  }
+}
+
 float random_offset(std::mt19937_64& random) {
   std::uniform_int_distribution<int> kind(0, 4), exponent(-40, -1), step(0, 255), step16(0, 65535);
   std::uniform_real_distribution<float> anywhere(-0.5f, 0.5f);

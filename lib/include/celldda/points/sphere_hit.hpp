@@ -66,14 +66,17 @@ inline constexpr int center_tail_size = 4;
 struct Sphere {
   std::array<double, 3> center{};  ///< the centre, or its largest part
   double radius = 0;
-  /// The rest of the centre per axis, largest first, then zeros: all zero for a double centre.
+  /// The rest of the centre per axis, the zeros ignored: all zero for a double centre.
+  /// (grid_point_center.hpp writes the largest first, then zeros; any order means the same.)
   std::array<std::array<double, center_tail_size>, 3> center_tail{};
 };
 
 /// True when some axis's centre is not the double `center` alone.
 inline bool has_center_tail(const Sphere& sphere) {
-  return sphere.center_tail[0][0] != 0 || sphere.center_tail[1][0] != 0 ||
-         sphere.center_tail[2][0] != 0;
+  for (const auto& tail : sphere.center_tail)
+    for (double x : tail)
+      if (x != 0) return true;
+  return false;
 }
 
 /// Why a ray/sphere query cannot be decided. `none` means it can.
@@ -195,10 +198,8 @@ struct Query {
 template <class N>
 N center_of(const Query& q, int axis) {  // c on one axis, exactly
   N c(q.sphere.center[axis]);
-  for (double x : q.sphere.center_tail[axis]) {
-    if (x == 0) break;  // the tail's zeros come last
-    c = c + N(x);
-  }
+  for (double x : q.sphere.center_tail[axis])
+    if (x != 0) c = c + N(x);
   return c;
 }
 
