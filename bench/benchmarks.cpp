@@ -77,11 +77,7 @@ int main(int argc, char** argv) {
   std::uint64_t seed = default_seed;
   bool quick = false;
   for (int i = 1; i < argc; ++i) {
-    if (std::strncmp(argv[i], "--seed=", 7) == 0) {
-      seed = std::strtoull(argv[i] + 7, nullptr, 0);
-    } else if (std::strcmp(argv[i], "--quick") == 0) {
-      quick = true;
-    } else {
+    if (!read_ray_set_flag(argv[i], seed, quick)) {
       std::fprintf(stderr, "celldda-bench: unknown argument %s\n", argv[i]);
       return 2;
     }

@@ -93,11 +93,8 @@ int main(int argc, char** argv) {
   bool quick = false;
   std::string out_path;
   for (int i = 1; i < argc; ++i) {
-    if (std::strncmp(argv[i], "--seed=", 7) == 0) {
-      seed = std::strtoull(argv[i] + 7, nullptr, 0);
-    } else if (std::strcmp(argv[i], "--quick") == 0) {
-      quick = true;
-    } else if (std::strncmp(argv[i], "--out=", 6) == 0) {
+    if (read_ray_set_flag(argv[i], seed, quick)) continue;
+    if (std::strncmp(argv[i], "--out=", 6) == 0) {
       out_path = argv[i] + 6;
     } else {
       std::fprintf(stderr, "usage: celldda-bench-errors [--seed=N] [--quick] [--out=FILE]\n");

@@ -153,8 +153,11 @@ std::optional<double> recipe_entry(const openvdb::Vec3d& origin, const openvdb::
   return t;
 }
 
-// The recipe: see the header comment. The hit's index, or -1.
-std::int64_t recipe_first_hit(const PointScene& scene, const Ray<double>& ray) {
+// The recipe's walk (see the header comment): math::DDA on the origin + (1/2, 1/2, 1/2) after
+// Ray::clip, each voxel handed to nearest(ijk, origin, direction, d . d), which returns the
+// voxel's nearest hit or -1; the first voxel with a hit ends it.
+template <class Nearest>
+std::int64_t recipe_walk(const PointScene& scene, const Ray<double>& ray, Nearest&& nearest) {
   using RayT = openvdb::math::Ray<double>;
   const openvdb::Vec3d offset(0.5, 0.5, 0.5);
   const openvdb::Vec3d origin(ray.origin[0], ray.origin[1], ray.origin[2]);
@@ -162,14 +165,24 @@ std::int64_t recipe_first_hit(const PointScene& scene, const Ray<double>& ray) {
   RayT shifted(origin + offset, direction, ray.t0, ray.t1);
   if (!shifted.clip(scene.recipe_bounds)) return -1;
   openvdb::math::DDA<RayT, 0> dda(shifted);
-  openvdb::tree::ValueAccessor<const openvdb::tools::PointIndexTree> accessor(scene.grid->tree());
   const double a = direction.dot(direction);
   do {
-    const openvdb::Coord ijk = dda.voxel();
+    const std::int64_t best = nearest(dda.voxel(), origin, direction, a);
+    if (best >= 0) return best;
+  } while (dda.step());
+  return -1;
+}
+
+// The recipe on the PointIndexGrid: each voxel's points through a ValueAccessor and getIndices.
+// The hit's index, or -1.
+std::int64_t recipe_first_hit(const PointScene& scene, const Ray<double>& ray) {
+  openvdb::tree::ValueAccessor<const openvdb::tools::PointIndexTree> accessor(scene.grid->tree());
+  return recipe_walk(scene, ray, [&](const openvdb::Coord& ijk, const openvdb::Vec3d& origin,
+                                     const openvdb::Vec3d& direction, double a) {
     const auto* leaf = accessor.probeConstLeaf(ijk);
     const openvdb::PointIndex32 *begin = nullptr, *end = nullptr;
-    if (leaf == nullptr || !leaf->getIndices(ijk, begin, end)) continue;
     std::int64_t best = -1;
+    if (leaf == nullptr || !leaf->getIndices(ijk, begin, end)) return best;
     double best_t = 0;
     for (const auto* index = begin; index != end; ++index) {
       const std::array<double, 3>& c = scene.positions[static_cast<std::uint32_t>(*index)];
@@ -179,40 +192,31 @@ std::int64_t recipe_first_hit(const PointScene& scene, const Ray<double>& ray) {
         best_t = *t;
       }
     }
-    if (best >= 0) return best;
-  } while (dda.step());
-  return -1;
+    return best;
+  });
 }
 
-// The recipe on the PointDataGrid: the same DDA, each voxel's points through an
-// AttributeHandle bound to its leaf (as OpenVDB's examples read positions), the position
-// ijk + w in double; the hit's index in the grid's order, or -1.
+// The recipe on the PointDataGrid: each voxel's points through an AttributeHandle bound to its
+// leaf (as OpenVDB's examples read positions), the position ijk + w in double; the hit's index
+// in the grid's order, or -1.
 std::int64_t recipe_pointdata_first_hit(const PointScene& scene, const Ray<double>& ray) {
-  using RayT = openvdb::math::Ray<double>;
   using Leaf = openvdb::points::PointDataTree::LeafNodeType;
-  const openvdb::Vec3d offset(0.5, 0.5, 0.5);
-  const openvdb::Vec3d origin(ray.origin[0], ray.origin[1], ray.origin[2]);
-  const openvdb::Vec3d direction(ray.direction[0], ray.direction[1], ray.direction[2]);
-  RayT shifted(origin + offset, direction, ray.t0, ray.t1);
-  if (!shifted.clip(scene.recipe_bounds)) return -1;
-  openvdb::math::DDA<RayT, 0> dda(shifted);
   openvdb::tree::ValueAccessor<const openvdb::points::PointDataTree> accessor(scene.data_grid->tree());
   const Leaf* bound = nullptr;
   std::optional<openvdb::points::AttributeHandle<openvdb::Vec3f>> positions;
-  const double a = direction.dot(direction);
-  do {
-    const openvdb::Coord ijk = dda.voxel();
+  return recipe_walk(scene, ray, [&](const openvdb::Coord& ijk, const openvdb::Vec3d& origin,
+                                     const openvdb::Vec3d& direction, double a) {
+    std::int64_t best = -1;
     const Leaf* leaf = accessor.probeConstLeaf(ijk);
-    if (leaf == nullptr) continue;
+    if (leaf == nullptr) return best;
     const openvdb::Index voxel = Leaf::coordToOffset(ijk);
     const openvdb::Index end = static_cast<openvdb::Index>(leaf->getValue(voxel));
     const openvdb::Index begin = voxel == 0 ? 0 : static_cast<openvdb::Index>(leaf->getValue(voxel - 1));
-    if (begin == end) continue;
+    if (begin == end) return best;
     if (leaf != bound) {
       bound = leaf;
       positions.emplace(leaf->constAttributeArray("P"));
     }
-    std::int64_t best = -1;
     double best_t = 0;
     for (openvdb::Index i = begin; i < end; ++i) {
       const openvdb::Vec3d c = ijk.asVec3d() + openvdb::Vec3d(positions->get(i));
@@ -222,9 +226,8 @@ std::int64_t recipe_pointdata_first_hit(const PointScene& scene, const Ray<doubl
         best_t = *t;
       }
     }
-    if (best >= 0) return best;
-  } while (dda.step());
-  return -1;
+    return best;
+  });
 }
 
 std::int64_t brute_first_hit(const PointScene& scene, const Ray<double>& ray) {

@@ -11,6 +11,8 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -35,6 +37,20 @@ constexpr const char* ray_set_name(RaySet set) {
 
 /// The seed used when none is given; every report prints the seed it used.
 inline constexpr std::uint64_t default_seed = 20240605;
+
+/// The ray-set flags every benchmark program takes: --seed=N and --quick. True when `arg` was
+/// one of them (and is now in `seed` or `quick`).
+inline bool read_ray_set_flag(const char* arg, std::uint64_t& seed, bool& quick) {
+  if (std::strncmp(arg, "--seed=", 7) == 0) {
+    seed = std::strtoull(arg + 7, nullptr, 0);
+    return true;
+  }
+  if (std::strcmp(arg, "--quick") == 0) {
+    quick = true;
+    return true;
+  }
+  return false;
+}
 
 /// The cap every implementation runs under: above every exact list in these sets (usable()
 /// keeps each ray below 2 * 10^4 crossings), and a bound on the baselines, which need not

@@ -21,7 +21,7 @@ endif()
 add_subdirectory(scenes)
 if(TARGET celldda_scenes)
   target_sources(celldda_tool PRIVATE scene_command.cpp grid_trace_command.cpp grid_file.cpp
-    hit_command.cpp point_file.cpp)
+    hit_command.cpp point_file.cpp point_data_file.cpp)
   target_link_libraries(celldda_tool PRIVATE celldda_scenes)
   target_compile_definitions(celldda_tool PRIVATE CELLDDA_HAVE_GRIDS)
   if(PNG_FOUND)

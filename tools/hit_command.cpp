@@ -17,8 +17,8 @@
 #include "celldda/trace_text.hpp"
 #include "celldda_openvdb/point_data_hits.hpp"
 #include "celldda_openvdb/point_index_hits.hpp"
-#include "grid_file.hpp"
 #include "line_reader.hpp"
+#include "point_data_file.hpp"
 #include "point_file.hpp"
 #include "ray_input.hpp"
 
@@ -191,13 +191,6 @@ bool answer_ray(const Scene& scene, HitQuery query, const Ray<double>& ray, std:
   return false;
 }
 
-// Why a point set was refused, in words.
-template <class Spheres>
-std::string refusal_of(const Spheres& spheres) {
-  return spheres.error() == vdb::PointSetError::map_not_axis_aligned ? world::describe(spheres.map_error())
-                                                                     : vdb::describe(spheres.error());
-}
-
 template <class Scene>
 int answer_every_ray(std::vector<std::unique_ptr<LineReader>>& readers, const Scene& scene, HitQuery query) {
   std::vector<points::PointHit> pending;
@@ -218,24 +211,17 @@ int hit_points_file(const HitOptions& options, std::vector<std::unique_ptr<LineR
       ::openvdb::tools::createPointIndexGrid<::openvdb::tools::PointIndexGrid>(points, *transform);
   const vdb::PointRadii radii{options.radius, points.radii.empty() ? nullptr : &points.radii};
   const vdb::PointIndexSpheres<PointFile> spheres(*grid, points, radii);
-  if (spheres.error() != vdb::PointSetError::none) return fail(options.points_path + ": " + refusal_of(spheres));
+  if (spheres.error() != vdb::PointSetError::none) return fail(options.points_path + ": " + point_set_refusal(spheres));
   return answer_every_ray(readers, spheres.scene(), options.query);
 }
 
 int hit_grid_file(const HitOptions& options, std::vector<std::unique_ptr<LineReader>>& readers) {
-  LoadedGrid loaded;
+  PointDataFile file;
   std::string error;
-  if (!load_grid(options.grid_path, options.grid_name, loaded, error)) return fail(error);
-  const auto grid = loaded.openvdb_grid ? ::openvdb::GridBase::grid<::openvdb::points::PointDataGrid>(loaded.openvdb_grid)
-                                        : nullptr;
-  if (!grid) {
-    const std::string type = loaded.openvdb_grid ? loaded.openvdb_grid->type() : "a NanoVDB grid";
-    return fail(options.grid_path + ": the grid '" + loaded.name + "' is " + type +
-                ", not a PointDataGrid (a PointIndexGrid's points come with --points)");
-  }
-  const vdb::PointDataSpheres spheres(*grid, vdb::PointDataRadii{options.radius, options.radius_attribute});
+  if (!load_point_data_grid(options.grid_path, options.grid_name, file, error)) return fail(error);
+  const vdb::PointDataSpheres spheres(*file.grid, vdb::PointDataRadii{options.radius, options.radius_attribute});
   if (spheres.error() != vdb::PointSetError::none)
-    return fail(options.grid_path + ": the grid '" + loaded.name + "': " + refusal_of(spheres));
+    return fail(options.grid_path + ": the grid '" + file.name + "': " + point_set_refusal(spheres));
   return answer_every_ray(readers, spheres.scene(), options.query);
 }
 

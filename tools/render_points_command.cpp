@@ -25,8 +25,8 @@
 #include "celldda/world/axis_map.hpp"
 #include "celldda_openvdb/point_data_hits.hpp"
 #include "celldda_openvdb/point_index_hits.hpp"
-#include "grid_file.hpp"
 #include "png_file.hpp"
+#include "point_data_file.hpp"
 #include "point_file.hpp"
 #include "ray_input.hpp"
 
@@ -278,24 +278,14 @@ int render(const Spheres& spheres, std::uint64_t count, const std::string& scene
 // The PointDataGrid of an OpenVDB file, drawn.
 int render_grid(const std::string& path, const std::string& name, const vdb::PointDataRadii& radii,
                 const std::string& output, int size) {
-  LoadedGrid loaded;
+  PointDataFile file;
   std::string error;
-  if (!load_grid(path, name, loaded, error)) return refuse(error);
-  const auto grid = loaded.openvdb_grid ? ::openvdb::GridBase::grid<::openvdb::points::PointDataGrid>(loaded.openvdb_grid)
-                                        : nullptr;
-  if (!grid) {
-    const std::string type = loaded.openvdb_grid ? loaded.openvdb_grid->type() : "a NanoVDB grid";
-    return refuse(path + ": the grid '" + loaded.name + "' is " + type + ", not a PointDataGrid");
-  }
-  const vdb::PointDataSpheres spheres(*grid, radii);
-  if (spheres.error() != vdb::PointSetError::none) {
-    const std::string why = spheres.error() == vdb::PointSetError::map_not_axis_aligned
-                                ? world::describe(spheres.map_error())
-                                : vdb::describe(spheres.error());
-    return refuse(path + ": the grid '" + loaded.name + "': " + why);
-  }
-  if (spheres.point_count() == 0) return refuse(path + ": the grid '" + loaded.name + "' holds no points");
-  return render(spheres, spheres.point_count(), path + " '" + loaded.name + "'", output, size);
+  if (!load_point_data_grid(path, name, file, error)) return refuse(error);
+  const vdb::PointDataSpheres spheres(*file.grid, radii);
+  if (spheres.error() != vdb::PointSetError::none)
+    return refuse(path + ": the grid '" + file.name + "': " + point_set_refusal(spheres));
+  if (spheres.point_count() == 0) return refuse(path + ": the grid '" + file.name + "' holds no points");
+  return render(spheres, spheres.point_count(), path + " '" + file.name + "'", output, size);
 }
 
 }  // namespace
@@ -377,7 +367,7 @@ int run_render_points(int argc, char** argv) {
   const vdb::PointIndexSpheres<PointFile> spheres(*grid, points, radii);
   if (spheres.error() != vdb::PointSetError::none)
     return refuse((points_path.empty() ? std::string("built-in scene") : points_path) + ": " +
-                  vdb::describe(spheres.error()));
+                  point_set_refusal(spheres));
 
   return render(spheres, points.size(), points_path.empty() ? "built-in, seed " + std::to_string(seed) : points_path,
                 output, size);

@@ -25,6 +25,7 @@
 #include "celldda/points/point_hits.hpp"
 #include "celldda_openvdb/point_data_hits.hpp"
 #include "support/boundary_coordinates.hpp"
+#include "support/boundary_rays.hpp"
 #include "support/point_data_reference.hpp"
 #include "support/point_hits_check.hpp"
 
@@ -100,29 +101,9 @@ pts::PointDataGrid::Ptr grid_of(const Scene& scene, const math::Transform& trans
 }
 
 Ray<double> random_ray(std::mt19937_64& random, const Scene& scene, const MapCase& setup) {
-  Ray<double> ray;
-  std::uniform_real_distribution<double> unit(-1, 1);
-  for (int a = 0; a < 3; ++a) ray.origin[a] = setup.translation[a] + setup.scale[a] * boundary_index_coordinate(random);
-  const int kind = static_cast<int>(random() % 4);
-  if (kind == 0) {  // along an axis
-    ray.direction[random() % 3] = random() % 2 ? 1 : -1;
-  } else if (kind == 1) {  // at a point
-    const ::openvdb::Vec3d& c = scene.positions[random() % scene.positions.size()];
-    for (int a = 0; a < 3; ++a) ray.direction[a] = c[a] - ray.origin[a];
-    if (ray.direction == std::array<double, 3>{0, 0, 0}) ray.direction[0] = 1;
-  } else {
-    for (double& d : ray.direction) d = unit(random);
-  }
-  ray.t0 = random() % 3 ? 0 : 0.25;
-  ray.t1 = 64;
-  return ray;
-}
-
-std::string describe_ray(const Ray<double>& ray) {
-  char text[256];
-  std::snprintf(text, sizeof text, "o (%a %a %a) d (%a %a %a) t [%a %a]", ray.origin[0], ray.origin[1],
-                ray.origin[2], ray.direction[0], ray.direction[1], ray.direction[2], ray.t0, ray.t1);
-  return text;
+  std::array<double, 3> origin{};
+  for (int a = 0; a < 3; ++a) origin[a] = setup.translation[a] + setup.scale[a] * boundary_index_coordinate(random);
+  return testing::boundary_ray(random, origin, scene.positions);
 }
 
 struct Tally {
@@ -146,7 +127,7 @@ void check_codec(const char* codec, std::mt19937_64& random, Tally& tally) {
       ++tally.sets;
       for (int r = 0; r < 25; ++r) {
         const Ray<double> ray = random_ray(random, scene, setup);
-        SCOPED_TRACE(where + ", ray " + describe_ray(ray));
+        SCOPED_TRACE(where + ", ray " + testing::hex_ray(ray));
         const testing::PointHitsCheck check = testing::check_point_hits(spheres.scene(), balls, ray);
         ASSERT_EQ(check.difference, "");
         ++tally.rays;

@@ -20,6 +20,7 @@
 #include "celldda_openvdb/point_index_hits.hpp"
 #include "support/point_list.hpp"
 #include "support/boundary_coordinates.hpp"
+#include "support/boundary_rays.hpp"
 #include "support/point_hits_check.hpp"
 
 namespace celldda::vdb {
@@ -79,30 +80,9 @@ Scene random_scene(std::mt19937_64& random, const ::openvdb::math::Transform& tr
 
 Ray<double> random_ray(std::mt19937_64& random, const Scene& scene,
                        const ::openvdb::math::Transform& transform) {
-  Ray<double> ray;
-  std::uniform_real_distribution<double> unit(-1, 1);
-  for (int a = 0; a < 3; ++a) ray.origin[a] = world_of_index(transform, a, boundary_index_coordinate(random));
-  const int kind = static_cast<int>(random() % 4);
-  if (kind == 0) {  // along an axis
-    ray.direction[random() % 3] = random() % 2 ? 1 : -1;
-  } else if (kind == 1) {  // at a point's centre
-    const ::openvdb::Vec3R& c = scene.points.positions[random() % scene.points.size()];
-    for (int a = 0; a < 3; ++a) ray.direction[a] = c[a] - ray.origin[a];
-    if (ray.direction == std::array<double, 3>{0, 0, 0}) ray.direction[0] = 1;
-  } else {
-    for (double& d : ray.direction) d = unit(random);
-  }
-  ray.t0 = random() % 3 ? 0 : 0.25;
-  ray.t1 = 64;
-  return ray;
-}
-
-std::string describe_ray(const Ray<double>& ray) {
-  char text[256];
-  std::snprintf(text, sizeof text, "o (%a %a %a) d (%a %a %a) t [%a %a]", ray.origin[0],
-                ray.origin[1], ray.origin[2], ray.direction[0], ray.direction[1],
-                ray.direction[2], ray.t0, ray.t1);
-  return text;
+  std::array<double, 3> origin{};
+  for (int a = 0; a < 3; ++a) origin[a] = world_of_index(transform, a, boundary_index_coordinate(random));
+  return testing::boundary_ray(random, origin, scene.points.positions);
 }
 
 TEST(PointIndexHits, EveryQueryMatchesTheBruteForce) {
@@ -126,7 +106,7 @@ TEST(PointIndexHits, EveryQueryMatchesTheBruteForce) {
       for (std::uint64_t n = 0; n < scene.points.size(); ++n) balls.push_back(spheres.ball(n));
       for (int r = 0; r < 30; ++r) {
         const Ray<double> ray = random_ray(random, scene, *setup.transform);
-        SCOPED_TRACE(setup.name + " trial " + std::to_string(trial) + " ray " + describe_ray(ray));
+        SCOPED_TRACE(setup.name + " trial " + std::to_string(trial) + " ray " + testing::hex_ray(ray));
         const testing::PointHitsCheck check = testing::check_point_hits(spheres.scene(), balls, ray);
         EXPECT_EQ(check.difference, "");
         ++rays;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "celldda/exact/path_counts.hpp"
+#include "celldda/points/grid_point_center.hpp"
 #include "celldda/points/grown_cells.hpp"
 #include "celldda/points/point_hits.hpp"
 #include "celldda/points/sphere_hit.hpp"
@@ -64,12 +65,8 @@ class SetPointScene {
     const Ray<double> unit_ray{{0, 0, 0}, {1, 0, 0}, 0, 1};  // in the domain: only the ball is judged
     for (std::uint64_t n = 0; n < balls.size(); ++n) {
       if (points::check_sphere_query(unit_ray, balls[n]) != points::SphereError::none) return false;
-      for (int a = 0; a < 3; ++a) {
-        // The exact cell of v + w is v + floor(w + 1/2), computed without rounding w + 1/2.
-        const double w = offsets[n][a], below = std::floor(w);
-        const double moved = below + (w - below >= 0.5 ? 1 : 0);
-        displacement = std::max<std::int64_t>(displacement, static_cast<std::int64_t>(std::fabs(moved)));
-      }
+      for (float w : offsets[n])
+        displacement = std::max(displacement, static_cast<std::int64_t>(std::fabs(points::cell_shift_of(w))));
       buckets_[voxels[n]].push_back(n);
       largest = std::max(largest, balls[n].radius);
     }

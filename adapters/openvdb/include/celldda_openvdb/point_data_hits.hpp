@@ -125,9 +125,11 @@ class PointDataSpheres : public PointSetBase<PointDataSpheres> {
     return static_cast<::openvdb::Index>(leaf.getValue(offset));
   }
 
+  // A leaf of the tree's bound record (the leaf is one of leaves_).
   const BoundLeaf& bound_leaf(const Leaf* leaf) const {
-    return *by_address_[static_cast<std::size_t>(
-        std::lower_bound(addresses_.begin(), addresses_.end(), leaf) - addresses_.begin())];
+    return *std::lower_bound(by_address_.begin(), by_address_.end(), leaf,
+                             [](const AddressedLeaf& a, const Leaf* l) { return std::less<const Leaf*>()(a.first, l); })
+                ->second;
   }
 
   points::Sphere ball_of(const BoundLeaf& bound, ::openvdb::Index index,
@@ -170,10 +172,10 @@ class PointDataSpheres : public PointSetBase<PointDataSpheres> {
                                   std::move(radii)});
       point_count_ += leaf->pointCount();
     }
-    for (const BoundLeaf& bound : leaves_) by_address_.push_back(&bound);
-    std::sort(by_address_.begin(), by_address_.end(),
-              [](const BoundLeaf* a, const BoundLeaf* b) { return std::less<const Leaf*>()(a->leaf, b->leaf); });
-    for (const BoundLeaf* bound : by_address_) addresses_.push_back(bound->leaf);
+    for (const BoundLeaf& bound : leaves_) by_address_.emplace_back(bound.leaf, &bound);
+    std::sort(by_address_.begin(), by_address_.end(), [](const AddressedLeaf& a, const AddressedLeaf& b) {
+      return std::less<const Leaf*>()(a.first, b.first);
+    });
     return PointSetError::none;
   }
 
@@ -192,9 +194,7 @@ class PointDataSpheres : public PointSetBase<PointDataSpheres> {
           const ::openvdb::Vec3f w = bound.positions.get(i);
           for (int a = 0; a < 3; ++a) {
             if (!std::isfinite(w[a])) return PointSetError::point_outside_domain;
-            // floor(RN(w + 1/2)) == floor(w + 1/2) for every float w: the sum rounds only when
-            // |w| < 2^-29 (then it stays in (0, 1)) and is exact otherwise.
-            const double cell = ijk[a] + std::floor(static_cast<double>(w[a]) + 0.5);
+            const double cell = ijk[a] + points::cell_shift_of(w[a]);
             if (!(cell >= -0x1p31 && cell < 0x1p31)) return PointSetError::cell_out_of_range;
             displacement_ = std::max(displacement_, static_cast<std::int64_t>(std::fabs(cell - ijk[a])));
           }
@@ -215,9 +215,9 @@ class PointDataSpheres : public PointSetBase<PointDataSpheres> {
 
   const Tree& tree_;
   PointDataRadii radii_;
-  std::vector<BoundLeaf> leaves_;              // in tree order: first_id increasing
-  std::vector<const BoundLeaf*> by_address_;   // the same, sorted by leaf address
-  std::vector<const Leaf*> addresses_;         // by_address_'s leaves, for the search
+  using AddressedLeaf = std::pair<const Leaf*, const BoundLeaf*>;
+  std::vector<BoundLeaf> leaves_;            // in tree order: first_id increasing
+  std::vector<AddressedLeaf> by_address_;    // the same, sorted by leaf address
   std::uint64_t point_count_ = 0;
 };
 

@@ -17,6 +17,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -47,5 +48,10 @@ inline Sphere grid_point_ball(const world::AxisMap& map, const std::array<std::i
   }
   return ball;
 }
+
+/// floor(w + 1/2) exactly: how many cells from its voxel the point at offset w lies (cell v
+/// spans [v - 1/2, v + 1/2) in index space). floor(RN(w + 1/2)) is it for every float w: the
+/// sum rounds only when |w| < 2^-29, and then stays in (0, 1).
+inline double cell_shift_of(float w) { return std::floor(static_cast<double>(w) + 0.5); }
 
 }  // namespace celldda::points
