@@ -77,7 +77,7 @@ TEST(Instant, RoundingIsExactModes) {
     }
 }
 
-// index_at's guess comes from a rounded time: with t* = 1001 / (3 * 2^-50) near 2^58.4 (ulp 64),
+// locate_voxel's guess comes from a rounded time: with t* = 1001 / (3 * 2^-50) near 2^58.4 (ulp 64),
 // RN(t*) - t* = 64/3 (1001 * 2^50 = 3q + 2, and RN(t*) lies 21 1/3 above it), so on axis 1,
 // with o = RN(t*) and d = -1, the exact point x = o - t* = 21 1/3 while the guess
 // fma(RN(t*), -1, o) is 0: the search gallops up to 32 and bisects down to 21.
@@ -86,16 +86,16 @@ TEST(Instant, IndexIsExactWhenTheRoundedGuessIsFarOff) {
   const Line line{{0, t_rounded, 0}, {d0, -1, 0}, 0};
   exact::PathCounts counts;
   const Instant x_reaches_1001{0, 1001};
-  EXPECT_EQ(index_at(line, x_reaches_1001, 1, Side::at, counts), 21);
-  EXPECT_EQ(index_at(line, x_reaches_1001, 1, Side::after, counts), 21);
-  EXPECT_EQ(index_at(line, x_reaches_1001, 1, Side::before, counts), 21);
+  EXPECT_EQ(voxel_at(line, x_reaches_1001, Side::at, counts)[1], 21);
+  EXPECT_EQ(voxel_at(line, x_reaches_1001, Side::after, counts)[1], 21);
+  EXPECT_EQ(voxel_at(line, x_reaches_1001, Side::before, counts)[1], 21);
   // The mirror, 1000 * 2^50 = 3q + 1: RN(t*) - t* = -64/3, x = -21 1/3, index -22.
   const double t_below = 1000 / d0;
   const Line below{{0, t_below, 0}, {d0, -1, 0}, 0};
-  EXPECT_EQ(index_at(below, Instant{0, 1000}, 1, Side::at, counts), -22);
+  EXPECT_EQ(voxel_at(below, Instant{0, 1000}, Side::at, counts)[1], -22);
 }
 
-// A guess beyond 2^33 is no guess: with d0 = 3 * 2^-1000 and d1 = -3 * 2^-900 (so that
+// A guess beyond 2^40 is no guess: with d0 = 3 * 2^-1000 and d1 = -3 * 2^-900 (so that
 // t* d1 = -1001 * 2^100 exactly), o1 = 1001 * 2^100 puts the exact point on x = 0, while the
 // rounded time's error, 64/3 * 2^950, times |d1| is 2^56: the guess is replaced by 0.
 TEST(Instant, IndexIsExactWhenTheRoundedGuessIsOutOfReach) {
@@ -103,11 +103,11 @@ TEST(Instant, IndexIsExactWhenTheRoundedGuessIsOutOfReach) {
   exact::PathCounts counts;
   const Instant x_reaches_1001{0, 1001};
   const double t_rounded = 1001 / line.direction[0];
-  ASSERT_GE(std::fabs(std::fma(t_rounded, line.direction[1], line.origin[1])), 0x1p33);
+  ASSERT_GE(std::fabs(std::fma(t_rounded, line.direction[1], line.origin[1])), 0x1p40);
   // On the node boundary y = 0 at the instant, moving down: node 0 at and before, -1 after.
-  EXPECT_EQ(index_at(line, x_reaches_1001, 1, Side::at, counts), 0);
-  EXPECT_EQ(index_at(line, x_reaches_1001, 1, Side::before, counts), 0);
-  EXPECT_EQ(index_at(line, x_reaches_1001, 1, Side::after, counts), -1);
+  EXPECT_EQ(voxel_at(line, x_reaches_1001, Side::at, counts)[1], 0);
+  EXPECT_EQ(voxel_at(line, x_reaches_1001, Side::before, counts)[1], 0);
+  EXPECT_EQ(voxel_at(line, x_reaches_1001, Side::after, counts)[1], -1);
 }
 
 // Parameter values compare as values, and an infinite value on either side decides.

@@ -1,15 +1,17 @@
-// The world traversal's index search (celldda/world/world_exact.hpp): largest_holding finds
-// the last k that holds from any guess, above or below the answer, near or far, within its
-// call budget; index_guess gives no guess for coordinates beyond 2^40 (or NaN).
+// The index search of the world traversal and the tree walk (celldda/exact/index_search.hpp):
+// largest_holding finds the last k that holds from any guess, above or below the answer, near
+// or far, within its call budget; index_guess gives no guess for coordinates beyond 2^40 (or
+// NaN); face_index tells a point on its index's face from one inside it, at no extra call
+// when the search tried the answer.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdint>
 #include <limits>
 
-#include "celldda/world/world_exact.hpp"
+#include "celldda/exact/index_search.hpp"
 
-namespace celldda::world {
+namespace celldda::exact {
 namespace {
 
 TEST(WorldSearch, LargestHoldingFindsTheAnswerFromAnyGuess) {
@@ -46,5 +48,26 @@ TEST(WorldSearch, IndexGuessIsTheFloorWithinReachAndZeroBeyond) {
   EXPECT_EQ(index_guess(std::numeric_limits<double>::infinity(), 0), 0);
 }
 
+TEST(WorldSearch, FaceIndexTellsAPointOnItsFaceFromOneInside) {
+  const std::int64_t low = -1000, high = 1000;
+  for (double point : {-1000.0, -999.75, -1.0, -0.5, 0.0, 0.25, 37.0, 998.5, 999.0}) {
+    const auto answer = static_cast<std::int64_t>(std::floor(point));
+    for (std::int64_t guess : {low, answer - 3, answer, answer + 1, high - 1}) {
+      int calls = 0;
+      const auto side_of_face = [&](std::int64_t k) {
+        ++calls;
+        const double gap = point - static_cast<double>(k);  // exact: small integers and quarters
+        return gap > 0 ? 1 : gap < 0 ? -1 : 0;
+      };
+      const FaceIndex found = face_index(low, high, guess, side_of_face);
+      EXPECT_EQ(found.index, answer) << point << " " << guess;
+      EXPECT_EQ(found.on_face, point == std::floor(point)) << point << " " << guess;
+      if (guess == answer) {
+        EXPECT_LE(calls, 2) << point;  // the answer's sign was seen: no third call
+      }
+    }
+  }
+}
+
 }  // namespace
-}  // namespace celldda::world
+}  // namespace celldda::exact

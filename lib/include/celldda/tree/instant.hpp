@@ -12,6 +12,7 @@
 
 #include "celldda/exact/error_free.hpp"
 #include "celldda/exact/exact_accumulator.hpp"
+#include "celldda/exact/index_search.hpp"
 #include "celldda/exact/location.hpp"
 #include "celldda/exact/path_counts.hpp"
 #include "celldda/exact/rounded_quotient.hpp"
@@ -106,7 +107,16 @@ CELLDDA_COLD inline int crossing_point_minus(const Line& line, int a, double b, 
   return sign_of(line.direction[a]) * sum.sign();
 }
 
-// The exact sign of x_c(t*) - w, x_c(t) = o_c + t d_c, for a finite instant.
+// The filter's estimate of a finite instant's time, computed once for the three axes: the
+// value itself, or q = fl(fl(b - o_a) / d_a) for a crossing (a, b).
+inline double estimated_time(const Line& line, const Instant& instant) {
+  if (instant.axis < 0) return instant.value;
+  const int a = instant.axis;
+  return exact::two_sum(instant.value, -line.origin[a]).hi / line.direction[a];
+}
+
+// The exact sign of x_c(t*) - w, x_c(t) = o_c + t d_c, for a finite instant whose
+// estimated_time() is `time`.
 //
 // Filter for a crossing (a, b), c != a, d_c != 0: with n = b - o_a = hi + lo (two_sum,
 // |lo| <= u |hi|, u = 2^-53) and q = fl(hi / d_a), |t* - q| <= (2u + u^2) |q| + 2^-1074; with
@@ -115,20 +125,19 @@ CELLDDA_COLD inline int crossing_point_minus(const Line& line, int a, double b, 
 // exceeds that bound even after its own roundings (a factor (1 - u)^4 against the margin of
 // 4u over 2.01u, the 2^-1073 term twice the underflow terms), so fl(x - w) > slack proves
 // x_c(t*) > w by monotone rounding, and symmetrically below. An inf or NaN fails both tests.
-inline int point_minus(const Line& line, const Instant& instant, int c, double w,
+inline int point_minus(const Line& line, const Instant& instant, double time, int c, double w,
                        exact::PathCounts& counts) {
   const double o = line.origin[c], d = line.direction[c];
   if (d == 0) return sign_of(o - w);  // a rounded difference of doubles keeps its exact sign
   if (instant.axis < 0) {
-    const double t = instant.value;
-    const double x = std::fma(t, d, o);
+    const double x = std::fma(time, d, o);
     const double slack = std::fabs(x) * 0x1p-52 + 0x1p-1073;
-    return exact::detail::side_of(o, d, t, x, slack, w, counts);
+    return exact::detail::side_of(o, d, time, x, slack, w, counts);
   }
   const int a = instant.axis;
   const double b = instant.value;
   if (c == a) return sign_of(b - w);  // the crossing axis is on its boundary b exactly
-  const double q = exact::two_sum(b, -line.origin[a]).hi / line.direction[a];
+  const double q = time;
   const double x = std::fma(q, d, o);
   const double slack = (std::fabs(x) + std::fabs(q) * std::fabs(d)) * 0x1p-51 +
                        (std::fabs(d) + 1) * 0x1p-1073;
@@ -174,54 +183,57 @@ T round_instant(const Line& line, const Instant& instant, exact::PathCounts& cou
                                   counts);
 }
 
-/// The voxel index (level 0) on axis c at a finite instant, exactly: at the instant, the
-/// contract's floor(x + h); just after or just before it, the limit of that index. The exact
-/// point must lie within 2^33 of the lattice's origin (any point of an int32 box does).
-inline std::int64_t index_at(const Line& line, const Instant& instant, int c, Side side,
-                             exact::PathCounts& counts) {
-  ++counts.locations;
-  const double d = line.direction[c];
-  // floor(x + h) is the largest k with x >= k - h. The limit from the side the point moves
-  // away from is the same; from the side it comes from, it is the largest k with x > k - h.
-  const bool strict = (side == Side::after && d < 0) || (side == Side::before && d > 0);
-  const auto holds = [&](std::int64_t k) {
-    const int s = detail::point_minus(line, instant, c, static_cast<double>(k) - line.h, counts);
-    return strict ? s > 0 : s >= 0;
-  };
-  // A guess from the rounded point, then a galloping search that the exact tests steer: the
-  // guess is right or one off unless the filter's rounding was wild (cancellation in o + t d).
-  constexpr double reach = 0x1p33;
-  double estimate = line.origin[c];
-  if (d != 0) {
-    const double t = instant.axis < 0
-                         ? instant.value
-                         : exact::two_sum(instant.value, -line.origin[instant.axis]).hi /
-                               line.direction[instant.axis];
-    estimate = std::fma(t, d, line.origin[c]);
+/// The voxel (level 0) at a finite instant, exactly, with what the limits just after and just
+/// before the instant need: the axes on which the exact point lies on its voxel's lower face.
+/// Only on those can a limit differ from the voxel at the instant, by one index: on an axis
+/// moving - the point is below the face just after the instant, on one moving + just before.
+struct InstantVoxel {
+  std::array<std::int64_t, 3> at{};  ///< the contract's floor(x + h) on each axis
+  unsigned on_face = 0;              ///< bit c: x_c = at[c] - h exactly
+
+  /// The voxel at the instant (Side::at) or its limit on one side; `line` (Line or
+  /// world::WorldLine) gives each axis's index direction.
+  template <class LineT>
+  std::array<std::int64_t, 3> on(Side side, const LineT& line) const {
+    std::array<std::int64_t, 3> voxel = at;
+    if (side == Side::at) return voxel;
+    const int below_the_face_moving = side == Side::after ? -1 : 1;
+    for (int c = 0; c < 3; ++c)
+      if ((on_face >> c & 1u) && line.index_direction(c) == below_the_face_moving) --voxel[c];
+    return voxel;
   }
-  if (!(std::fabs(estimate) < reach)) estimate = 0;
-  std::int64_t low = static_cast<std::int64_t>(std::floor(estimate + line.h));
-  std::int64_t high = low + 1;  // invariant once bracketed: holds(low), !holds(high)
-  for (std::int64_t stride = 1; !holds(low); stride *= 2) {
-    high = low;
-    low -= stride;
+};
+
+/// The voxel at a finite instant (see InstantVoxel). The exact point must lie within 2^33 of
+/// the lattice's origin (any point of an int32 box does). One division estimates the instant's
+/// time for all three axes; on each, a guess from the rounded point is checked by the exact
+/// signs, and a search that the signs steer corrects it where the filter's rounding was wild
+/// (cancellation in o + t d).
+inline InstantVoxel locate_voxel(const Line& line, const Instant& instant,
+                                 exact::PathCounts& counts) {
+  const double time = detail::estimated_time(line, instant);
+  constexpr std::int64_t reach = std::int64_t{1} << 34;
+  InstantVoxel voxel;
+  for (int c = 0; c < 3; ++c) {
+    ++counts.locations;
+    const double d = line.direction[c];
+    const double estimate = d == 0 ? line.origin[c] : std::fma(time, d, line.origin[c]);
+    // floor(x + h) is the largest k with x >= k - h.
+    const exact::FaceIndex found =
+        exact::face_index(-reach, reach, exact::index_guess(estimate, line.h), [&](std::int64_t k) {
+          return detail::point_minus(line, instant, time, c, static_cast<double>(k) - line.h, counts);
+        });
+    voxel.at[c] = found.index;
+    if (found.on_face) voxel.on_face |= 1u << c;
   }
-  for (std::int64_t stride = 1; holds(high); stride *= 2) {
-    low = high;
-    high += stride;
-  }
-  while (high - low > 1) {
-    const std::int64_t middle = low + (high - low) / 2;
-    (holds(middle) ? low : high) = middle;
-  }
-  return low;
+  return voxel;
 }
 
-/// The voxel at a finite instant on all three axes (see index_at).
+/// The voxel at a finite instant on all three axes, or the limit of its index just after or
+/// just before it (see InstantVoxel).
 inline std::array<std::int64_t, 3> voxel_at(const Line& line, const Instant& instant, Side side,
                                             exact::PathCounts& counts) {
-  return {index_at(line, instant, 0, side, counts), index_at(line, instant, 1, side, counts),
-          index_at(line, instant, 2, side, counts)};
+  return locate_voxel(line, instant, counts).on(side, line);
 }
 
 /// The instant at which the run-length list passes from block `from` to block `to` (origins of

@@ -75,7 +75,8 @@ class TreeDDA {
   /// A ray on the lattice `line`, made from this ray in this convention.
   TreeDDA(const View& view, const Ray<T>& ray, Convention convention, Tiles tiles,
           const LineT& line)
-      : view_(view), ray_(ray), line_(line), convention_(convention), tiles_(tiles) {
+      : view_(view), ray_(ray), line_(line), crossings_(line.crossings(ray)),
+        convention_(convention), tiles_(tiles) {
     static_assert(View::depth >= 1 && View::depth <= 31, "a tree has 1 to 31 levels of blocks");
     VoxelSpan unused;
     error_ = validate(ray, convention, unused, counts_, Ends::infinite);
@@ -141,7 +142,8 @@ class TreeDDA {
         const bool tile = state == NodeState::active;
         const int k = tile ? View::depth : frame.k + 1;
         Frame& below = frames_[top + 1];
-        descend(below, k, tile ? frame.node : child, tile, entry, level, entry_start, entry_end);
+        descend(frame, below, k, tile ? frame.node : child, tile, entry, level, entry_start,
+                entry_end);
         below.tile_k = frame.k;  // read by the voxels of a tile only
         below.tile_origin = entry.ijk;
         ++top;
@@ -155,11 +157,12 @@ class TreeDDA {
 
  private:
   using Handle = typename View::Handle;
+  using Crossings = typename LineT::template Crossings<T>;
 
   // One level's iterator over one entry (or the clipped ray), with a look-ahead entry: the
   // next entry's block tells which face the current one is left by, hence its exact end.
   struct Frame {
-    std::optional<RunLengthDDA<T, typename LineT::template Crossings<T>>> dda;
+    std::optional<RunLengthDDA<T, Crossings>> dda;
     int k = 0;             // the view's level of the entries: depth for voxels
     Handle node{};         // the node that holds the entries
     bool all_active = false;  // voxels of an active tile
@@ -169,6 +172,10 @@ class TreeDDA {
     bool has_upcoming = false;
     Instant boundary{};    // where the upcoming entry starts, exactly
     Instant end{};         // where the frame's range ends, exactly
+    // The voxel at `boundary` and at the pulled entry's start, once located: an entry descended
+    // into after another one was starts where that one ended, so it is located once.
+    std::optional<InstantVoxel> boundary_voxel;
+    std::optional<InstantVoxel> start_voxel;
   };
 
   // An active voxel or tile to the visitor, with the value `probe(k, node, where)` addresses
@@ -192,23 +199,29 @@ class TreeDDA {
     span.first = first;
     span.last = last;
     const Ray<T> restarted{ray_.origin, ray_.direction, t_enter, t_exit};
-    frame.dda.emplace(restarted, Grid{convention_, level_of(k)}, span, line_.crossings(restarted));
+    frame.dda.emplace(restarted, Grid{convention_, level_of(k)}, span, crossings_);
     frame.k = k;
     frame.node = node;
     frame.all_active = all_active;
     frame.boundary = start;
+    frame.boundary_voxel.reset();
     frame.end = end;
     frame.has_upcoming = frame.dda->next(frame.upcoming);
   }
 
-  // The entry's exact voxels at its ends: at the start instant unless that voxel lies outside
-  // the entry's block (the run is open there), then just after it; the end likewise.
-  void descend(Frame& frame, int k, Handle node, bool all_active, const Entry<T>& entry,
-               unsigned level, const Instant& start, const Instant& end) {
-    std::array<std::int64_t, 3> first = voxel_at(line_, start, Side::at, counts_);
-    if (!inside(first, entry.ijk, level)) first = voxel_at(line_, start, Side::after, counts_);
-    std::array<std::int64_t, 3> last = voxel_at(line_, end, Side::at, counts_);
-    if (!inside(last, entry.ijk, level)) last = voxel_at(line_, end, Side::before, counts_);
+  // Opens `frame` over the entry just pulled from `parent`, with the entry's exact voxels at its
+  // ends: at the start instant unless that voxel lies outside the entry's block (the run is
+  // open there), then just after it; the end likewise.
+  void descend(Frame& parent, Frame& frame, int k, Handle node, bool all_active,
+               const Entry<T>& entry, unsigned level, const Instant& start, const Instant& end) {
+    const InstantVoxel at_start =
+        parent.start_voxel ? *parent.start_voxel : locate_voxel(line_, start, counts_);
+    std::array<std::int64_t, 3> first = at_start.at;
+    if (!inside(first, entry.ijk, level)) first = at_start.on(Side::after, line_);
+    const InstantVoxel at_end = locate_voxel(line_, end, counts_);
+    parent.boundary_voxel = at_end;  // pull() made `end` the parent's boundary
+    std::array<std::int64_t, 3> last = at_end.at;
+    if (!inside(last, entry.ijk, level)) last = at_end.on(Side::before, line_);
     open(frame, k, node, all_active, start, end, entry.t_enter, entry.t_exit, first, last);
   }
 
@@ -223,9 +236,11 @@ class TreeDDA {
     if (!frame.has_upcoming) return false;
     entry = frame.upcoming;
     start = frame.boundary;
+    frame.start_voxel = frame.boundary_voxel;
     frame.has_upcoming = frame.dda->next(frame.upcoming);
     end = frame.has_upcoming ? transition(line_, entry.ijk, frame.upcoming.ijk) : frame.end;
     frame.boundary = end;
+    frame.boundary_voxel.reset();
     return true;
   }
 
@@ -272,6 +287,9 @@ class TreeDDA {
   const View& view_;
   Ray<T> ray_;
   LineT line_;
+  // The flat iterators' crossings, made once: they depend on the ray's origin and direction
+  // alone (not on t0, t1), so every restart copies them instead of dividing by d again.
+  Crossings crossings_;
   Convention convention_;
   Tiles tiles_;
   RayError error_ = RayError::none;

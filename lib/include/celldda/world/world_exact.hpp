@@ -7,7 +7,6 @@
 // takes; floating-point filters with derived error bounds answer first.
 #pragma once
 
-#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -16,6 +15,7 @@
 #include "celldda/exact/error_free.hpp"
 #include "celldda/exact/exact_accumulator.hpp"
 #include "celldda/exact/ieee.hpp"
+#include "celldda/exact/index_search.hpp"
 #include "celldda/exact/location.hpp"
 #include "celldda/exact/path_counts.hpp"
 #include "celldda/exact/rounded_quotient.hpp"
@@ -201,46 +201,6 @@ inline int point_minus_boundary(const WorldAxis& axis, double t, double w,
   return detail::point_minus_boundary_exactly(axis, t, w, counts);
 }
 
-/// The largest k in [low, high) with holds(k), for a predicate that holds for every k up to
-/// some point and for none after it, given holds(low) and !holds(high): a galloping search
-/// out of `guess` (clamped into the range), then bisection. At most about 4 log2(high - low)
-/// calls; a right guess takes two.
-template <class Holds>
-std::int64_t largest_holding(std::int64_t low, std::int64_t high, std::int64_t guess,
-                             Holds&& holds) {
-  guess = std::min(std::max(guess, low), high - 1);
-  if (holds(guess)) {
-    low = guess;
-    for (std::int64_t stride = 1; stride < high - low; stride *= 2) {
-      if (!holds(low + stride)) {
-        high = low + stride;
-        break;
-      }
-      low += stride;
-    }
-  } else {
-    high = guess;
-    for (std::int64_t stride = 1; stride < high - low; stride *= 2) {
-      if (holds(high - stride)) {
-        low = high - stride;
-        break;
-      }
-      high -= stride;
-    }
-  }
-  while (high - low > 1) {
-    const std::int64_t middle = low + (high - low) / 2;
-    (holds(middle) ? low : high) = middle;
-  }
-  return low;
-}
-
-/// A rounded index-space coordinate as a search guess: floor(u + h) when |u| < 2^40, else 0.
-inline std::int64_t index_guess(double u, double h) {
-  if (!(std::fabs(u) < 0x1p40)) return 0;
-  return static_cast<std::int64_t>(std::floor(u + h));
-}
-
 /// The voxel index at the finite t, exactly: the k with W(k - h) <= o + t d < W(k + 1 - h) for
 /// a positive scale (the reverse order for a negative one: u, not x, is half-open), or none
 /// when k lies outside int32.
@@ -256,7 +216,7 @@ inline exact::Located locate(const WorldAxis& axis, double t, double h, exact::P
   if (!holds(lowest) || holds(highest + 1)) return {false, 0};
   const double x = std::fma(t, axis.direction, axis.origin);
   const double u = (x - axis.translation) / axis.scale;
-  return {true, largest_holding(lowest, highest + 1, index_guess(u, h), holds)};
+  return {true, exact::largest_holding(lowest, highest + 1, exact::index_guess(u, h), holds)};
 }
 
 }  // namespace celldda::world

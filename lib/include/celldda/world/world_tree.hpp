@@ -85,7 +85,8 @@ inline double estimated_time(const WorldLine& line, const tree::Instant& instant
   return approximate_numerator(crossing, instant.value).hi / crossing.direction;
 }
 
-// The exact sign of x_c - W_c(w) at a finite instant.
+// The exact sign of x_c - W_c(w) at a finite instant; `time` is the instant's value, or its
+// estimated_time() for a crossing.
 //
 // Filter for a crossing (a, m), c != a, d_c != 0: with q = estimated_time() and
 // x = fma(q, d_c, o_c), |x - x_c(t*)| <= u |x| + 2.01 u |q d_c| + 2^-1074 |d_c| + 2^-1075, and
@@ -93,17 +94,17 @@ inline double estimated_time(const WorldLine& line, const tree::Instant& instant
 // |y|)) + fl(2^-1073 (|d_c| + 2)) exceeds their sum despite its own roundings (a factor
 // (1 - u)^5 against the margin of 4u over 2.01u, the 2^-1073 term twice the underflow terms),
 // so fl(x - y) > slack proves the sign by monotone rounding, and symmetrically.
-inline int point_minus(const WorldLine& line, const tree::Instant& instant, int c, double w,
-                       exact::PathCounts& counts) {
+inline int point_minus(const WorldLine& line, const tree::Instant& instant, double time, int c,
+                       double w, exact::PathCounts& counts) {
   const WorldAxis& axis = line.axes[c];
   if (axis.direction == 0) return point_minus_boundary(axis, 0, w, counts);
-  if (instant.axis < 0) return point_minus_boundary(axis, instant.value, w, counts);
+  if (instant.axis < 0) return point_minus_boundary(axis, time, w, counts);
   const int a = instant.axis;
   const double m = instant.value;
   // On its own axis the point is on W_a(m): W_a(m) - W_a(w) = s_a (m - w), and m - w is exact
   // (multiples of 1/2 below 2^36).
   if (c == a) return sign_of(axis.scale) * sign_of(m - w);
-  const double q = estimated_time(line, instant);
+  const double q = time;
   const double x = std::fma(q, axis.direction, axis.origin);
   const double y = std::fma(axis.scale, w, axis.translation);
   const double slack = (std::fabs(x) + std::fabs(q) * std::fabs(axis.direction) + std::fabs(y)) *
@@ -147,42 +148,40 @@ T round_instant(const WorldLine& line, const tree::Instant& instant, exact::Path
   return round_crossing<T>(axis, instant.value, 1.0 / axis.direction, counts);
 }
 
-/// tree::index_at for world instants: the voxel index on axis c at a finite instant (or the
-/// limit just after or before it), exactly. The index must lie within 2^34 of 0 (any voxel of
-/// an int32 box does).
-inline std::int64_t index_at(const WorldLine& line, const tree::Instant& instant, int c,
-                             tree::Side side, exact::PathCounts& counts) {
-  ++counts.locations;
-  const WorldAxis& axis = line.axes[c];
-  const int moving = axis.index_direction();
-  // As in index space, on u: floor(u + h) is the largest k with u >= k - h; the limit from the
-  // side u comes from is the largest k with u > k - h.
-  const bool strict = (side == tree::Side::after && moving < 0) ||
-                      (side == tree::Side::before && moving > 0);
-  const int orientation = axis.scale > 0 ? 1 : -1;
-  const auto holds = [&](std::int64_t k) {
-    const int s = orientation * detail::point_minus(line, instant, c, static_cast<double>(k) - line.h,
-                                                    counts);
-    return strict ? s > 0 : s >= 0;
-  };
-  double u = 0;
-  if (instant.axis == c) {
-    u = instant.value;
-  } else {
-    const double t = axis.direction == 0 ? 0
-                     : instant.axis < 0  ? instant.value
-                                         : detail::estimated_time(line, instant);
-    u = (std::fma(t, axis.direction, axis.origin) - axis.translation) / axis.scale;
-  }
+/// tree::locate_voxel for world instants: the voxel at a finite instant, exactly, with the axes
+/// on which the point lies on its voxel's lower face. The index must lie within 2^34 of 0 (any
+/// voxel of an int32 box does).
+inline tree::InstantVoxel locate_voxel(const WorldLine& line, const tree::Instant& instant,
+                                       exact::PathCounts& counts) {
+  const double time = instant.axis < 0 ? instant.value : detail::estimated_time(line, instant);
   constexpr std::int64_t reach = std::int64_t{1} << 34;
-  return largest_holding(-reach, reach, index_guess(u, line.h), holds);
+  tree::InstantVoxel voxel;
+  for (int c = 0; c < 3; ++c) {
+    ++counts.locations;
+    const WorldAxis& axis = line.axes[c];
+    // As in index space, on u: floor(u + h) is the largest k with u >= k - h, with u's order
+    // that of x turned by the sign of the scale.
+    const int orientation = axis.scale > 0 ? 1 : -1;
+    double u = instant.value;
+    if (instant.axis != c) {
+      const double t = axis.direction == 0 ? 0 : time;
+      u = (std::fma(t, axis.direction, axis.origin) - axis.translation) / axis.scale;
+    }
+    const exact::FaceIndex found =
+        exact::face_index(-reach, reach, exact::index_guess(u, line.h), [&](std::int64_t k) {
+          return orientation *
+                 detail::point_minus(line, instant, time, c, static_cast<double>(k) - line.h, counts);
+        });
+    voxel.at[c] = found.index;
+    if (found.on_face) voxel.on_face |= 1u << c;
+  }
+  return voxel;
 }
 
 /// tree::voxel_at for world instants.
 inline std::array<std::int64_t, 3> voxel_at(const WorldLine& line, const tree::Instant& instant,
                                             tree::Side side, exact::PathCounts& counts) {
-  return {index_at(line, instant, 0, side, counts), index_at(line, instant, 1, side, counts),
-          index_at(line, instant, 2, side, counts)};
+  return locate_voxel(line, instant, counts).on(side, line);
 }
 
 /// tree::transition for world instants: the faces are index-space boundaries either way.
