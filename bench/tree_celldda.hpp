@@ -56,10 +56,12 @@ class CellddaTree {
       });
     }
     // What the query examines: first_active walks with tiles expanded and stops at the first
-    // active entry; for_each_span walks with tiles whole, to the end.
+    // active entry; for_each_span walks with tiles whole, to the end; both clip to the active
+    // voxels' box.
     Counter counter;
-    tree::TreeDDA<float, typename Grids::View> dda(view_, ray, Convention::node,
-                                                   Q == TreeQuery::first ? tree::Tiles::expanded : tree::Tiles::whole);
+    tree::TreeDDA<float, typename Grids::View> dda(
+        view_, ray, Convention::node, Q == TreeQuery::first ? tree::Tiles::expanded : tree::Tiles::whole,
+        tree::Clip::active_bounds);
     dda.run(counter);
     answer.nodes = counter.nodes;
     answer.voxels = counter.active_voxels + counter.gaps - counter.inactive_nodes;

@@ -373,6 +373,78 @@ TEST(TreeTraversalClip, RaysOnTheBoundsFacesAreTheFlatTraversalFiltered) {
   }
 }
 
+// The same on the faces of the active voxels' box, where it lies strictly inside the tree's
+// bounds: the queries of active entries clip to that box (Clip::active_bounds). Active voxels
+// 5 .. 9 on x at y = 6, z = 7, in the bounds 0 .. 15: the box [5 - h, 10 - h) x [6 - h, 7 - h)
+// x [7 - h, 8 - h). A ray through the box's lower x-y edge moving down on y is in voxel
+// (5, 6, 7) for one instant: a zero-length entry, which the clip keeps (a closed start and end).
+TEST(TreeTraversalClip, RaysOnTheActiveBoxFacesAreTheFlatTraversalFiltered) {
+  testing::SetTree<3> tree({4, 2, 1});
+  for (int x = 5; x <= 9; ++x) tree.add_voxel({x, 6, 7});
+  Index3 lo{}, hi{};
+  ASSERT_TRUE(tree.active_bounds(lo, hi));
+  ASSERT_EQ(lo, (Index3{5, 6, 7}));
+  ASSERT_EQ(hi, (Index3{9, 6, 7}));
+  struct Case {
+    const char* what;
+    std::array<double, 3> o, d;  // node coordinates: the cell convention's are h lower
+    double t0, t1;
+    std::size_t active;  // the active entries the flat list has (zero-length ones included)
+  };
+  const Case cases[] = {
+      {"along x on the lower y face", {-1, 6, 7.5}, {1, 0, 0}, 0, 20, 5},
+      {"along x on the upper y face", {-1, 7, 7.5}, {1, 0, 0}, 0, 20, 0},
+      {"starts on the lower x face, ends on voxel 7's", {5, 6.5, 7.5}, {1, 0, 0}, 0, 2, 3},
+      {"ends on the lower x face", {2, 6.5, 7.5}, {1, 0, 0}, 0, 3, 1},
+      {"ends on the upper x face, moving down", {12, 6.5, 7.5}, {-1, 0, 0}, 0, 2, 0},
+      {"starts on the upper x face, moving down", {10, 6.5, 7.5}, {-1, 0, 0}, 0, 1, 1},
+      {"grazes the lower x-y edge, moving down on y", {4, 7, 7.5}, {1, -1, 0}, 0, 2, 1},
+      {"grazes the upper x-y edge", {11, 6, 7.5}, {-1, 1, 0}, 0, 2, 0},
+      {"through the lower corner", {4, 5, 6}, {1, 1, 1}, 0, 2, 1},
+  };
+  for (Convention convention : {Convention::cell, Convention::node}) {
+    const double h = convention == Convention::cell ? 0.5 : 0;
+    for (const Case& c : cases) {
+      Ray<double> ray{c.o, c.d, c.t0, c.t1};
+      for (double& x : ray.origin) x -= h;
+      SCOPED_TRACE(c.what);
+      EXPECT_TRUE(check_ray(tree, ray, ray, convention));
+      EXPECT_EQ(tree_active(tree, ray, convention, Tiles::expanded).size(), c.active);
+    }
+  }
+}
+
+// What the active voxels' box saves: one active voxel, 5 6 7, in a tree of 16-, 4- and 2-voxel
+// blocks, and a ray along x across the whole tree. Clipped to the tree's bounds (x in 0 .. 15)
+// the walk visits 1 block of 16, the 4 blocks of 4 in that child and the 2 blocks of 2 in the
+// child 4 4 4: 7; clipped to the active box (x = 5) it visits the one block of each level that
+// holds the voxel: 3. Both report the same active voxel with the same times.
+TEST(TreeTraversalClip, TheActiveBoxSkipsTheBlocksOutsideIt) {
+  testing::SetTree<3> tree({4, 2, 1});
+  tree.add_voxel({5, 6, 7});
+  struct Count {
+    int nodes = 0;
+    std::vector<ActiveEntry<double>> entries;
+    bool node(const NodeVisit<double>&) { return ++nodes, true; }
+    bool active(const ActiveEntry<double>& e) { return entries.push_back(e), true; }
+    bool gap() { return true; }
+  };
+  const Ray<double> ray{{-100, 6.5, 7.5}, {1, 0, 0}, 0, 200};
+  Count bounded, active_only;
+  tree::TreeDDA<double, testing::SetTree<3>> whole(tree, ray, Convention::node, Tiles::expanded,
+                                                   tree::Clip::tree_bounds);
+  tree::TreeDDA<double, testing::SetTree<3>> cut(tree, ray, Convention::node, Tiles::expanded,
+                                                 tree::Clip::active_bounds);
+  EXPECT_TRUE(whole.run(bounded));
+  EXPECT_TRUE(cut.run(active_only));
+  EXPECT_EQ(bounded.nodes, 7);
+  EXPECT_EQ(active_only.nodes, 3);
+  expect_same(active_only.entries, bounded.entries, "active box against tree bounds");
+  ASSERT_EQ(bounded.entries.size(), 1u);
+  EXPECT_EQ(bounded.entries[0].t_enter, 105);
+  EXPECT_EQ(bounded.entries[0].t_exit, 106);
+}
+
 // Rays that start within a rounding of the far face they leave by: t0 = RN(t*), t* the exact
 // instant at which the ray leaves the tree's bounds, so the clip decides t0 against t* by the
 // exact tie test (their rounded times are equal). Below t* the clipped ray is one zero-length

@@ -24,6 +24,7 @@
 #include <nanovdb/util/OpenToNanoVDB.h>
 #include <openvdb/openvdb.h>
 
+#include "celldda/tree/view_support.hpp"
 #include "celldda_nanovdb/tree_view.hpp"
 #include "celldda_openvdb/tree_view.hpp"
 #include "celldda_oracle_trees/tree_reference.hpp"
@@ -175,6 +176,30 @@ void check_ray(const OpenTreeT& openvdb_tree, const NanoTreeT& nano_tree, const 
   if (against_reference) expect_reference(openvdb_tree, nano, ray, convention, what);
 }
 
+// Both views' box of active voxels is the box of the tree's active values (voxels, and tiles
+// whole) as OpenVDB's value iterator lists them; the NanoVDB one is read off the copy's masks
+// (a copy made without statistics, so it has no bounding boxes of its own).
+template <class OpenTreeT, class NanoTreeT>
+void expect_active_bounds(const OpenTreeT& openvdb_tree, const NanoTreeT& nano_tree) {
+  tree::VoxelBox want;
+  for (auto value = openvdb_tree.cbeginValueOn(); value; ++value) {
+    const openvdb::CoordBBox box = value.getBoundingBox();
+    want.include(Index3{box.min()[0], box.min()[1], box.min()[2]}, Index3{box.max()[0], box.max()[1], box.max()[2]});
+  }
+  Index3 want_lo{}, want_hi{}, lo{}, hi{};
+  const bool any = want.get(want_lo, want_hi);
+  ASSERT_EQ(nano::TreeView<NanoTreeT>(nano_tree).active_bounds(lo, hi), any);
+  if (any) {
+    EXPECT_EQ(lo, want_lo);
+    EXPECT_EQ(hi, want_hi);
+  }
+  ASSERT_EQ(vdb::TreeView<OpenTreeT>(openvdb_tree).active_bounds(lo, hi), any);
+  if (any) {
+    EXPECT_EQ(lo, want_lo);
+    EXPECT_EQ(hi, want_hi);
+  }
+}
+
 struct Layout {
   const testing::TreeLayout& place;
   int rays;  // per tree, convention and precision
@@ -194,6 +219,7 @@ void check_layout(const Layout& layout, int trees) {
     const OpenTreeT openvdb_tree = testing::openvdb_tree_from<OpenTreeT>(recipe);
     const auto copy = nano_copy<NanoBuildT>(openvdb_tree);
     ASSERT_NE(copy.tree, nullptr) << "openToNanoVDB gave no grid of the expected type";
+    expect_active_bounds(openvdb_tree, *copy.tree);
     for (int i = 0; i < layout.rays; ++i)
       for (Convention convention : {Convention::cell, Convention::node}) {
         const bool against_reference = i < 2;  // the OpenVDB test checks the OpenVDB side on every ray
@@ -260,6 +286,7 @@ TEST(NanoVdbSameAnswers, SemiInfiniteRays) {
   const nano::TreeView<nanovdb::NanoTree<float>> empty_view(*empty.tree);
   Index3 lo{}, hi{};
   EXPECT_FALSE(empty_view.bounds(lo, hi));
+  EXPECT_FALSE(empty_view.active_bounds(lo, hi));
   const Ray<float> ray{{0.5f, -3.25f, 7}, {0.25f, 1, -0.5f}, 0, std::numeric_limits<float>::infinity()};
   int visits = 0;
   const auto result = tree::for_each_node(empty_view, ray, Convention::cell, [&](const NodeVisit<float>&) {

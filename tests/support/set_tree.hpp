@@ -10,6 +10,7 @@
 
 #include "celldda/ray.hpp"
 #include "celldda/tree/tree_view.hpp"
+#include "celldda/tree/view_support.hpp"
 #include "celldda/validate.hpp"
 
 namespace celldda::testing {
@@ -41,6 +42,16 @@ class SetTree {
       }
     }
     return any;
+  }
+
+  // Every tile and voxel added lies inside a child of every level above it (add_tile and
+  // add_voxel see to it), hence is active: the box of them all holds the active voxels, no more.
+  bool active_bounds(Index3& lo, Index3& hi) const {
+    tree::VoxelBox box;
+    for (int k = 0; k < Depth; ++k)
+      for (const Index3& b : tiles_[k]) box.include_block(b, log2_[k]);
+    for (const Index3& v : voxels_) box.include(v, v);
+    return box.get(lo, hi);
   }
 
   tree::NodeState probe(int k, Handle, const Index3& origin, Handle&) const {

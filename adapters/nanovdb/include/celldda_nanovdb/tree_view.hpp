@@ -67,7 +67,9 @@ class TreeView : public detail::ValueTypeOf<typename TreeT::BuildType, typename 
   /// A node of the tree: the root, an internal node or a leaf, by level.
   using Handle = const void*;
 
-  explicit TreeView(const TreeT& tree) : root_(tree.root()), bounds_(RootT::ChildNodeType::TOTAL) {
+  /// Reads the root's table for the bounds, and every node once for the active voxels' box.
+  /// The grid's own bounding boxes are not read: a grid built without stats has none.
+  explicit TreeView(const TreeT& tree) : root_(tree.root()) {
     fill_log2<0>();
     // The root's table, children and tiles alike; its iterators' getOrigin() returns nothing
     // in NanoVDB 32.4, so the tiles are read from the table itself.
@@ -75,14 +77,20 @@ class TreeView : public detail::ValueTypeOf<typename TreeT::BuildType, typename 
     for (std::uint32_t n = 0; n < root_.tileCount(); ++n) {
       const auto* tile = data->tile(n);
       if (!tile->isChild() && !tile->isActive()) continue;
-      const ::nanovdb::Coord o = tile->origin();
-      bounds_.include(Index3{o[0], o[1], o[2]});
+      const Index3 origin = index_of(tile->origin());
+      bounds_.include_block(origin, RootT::ChildNodeType::TOTAL);
+      if (tile->isChild()) {
+        include_active(*data->getChild(tile));
+      } else {
+        active_bounds_.include_block(origin, RootT::ChildNodeType::TOTAL);
+      }
     }
   }
 
   unsigned block_log2(int k) const { return log2_[k]; }
   Handle root() const { return &root_; }
   bool bounds(Index3& lo, Index3& hi) const { return bounds_.get(lo, hi); }
+  bool active_bounds(Index3& lo, Index3& hi) const { return active_bounds_.get(lo, hi); }
 
   tree::NodeState probe(int k, Handle parent, const Index3& origin, Handle& child) const {
     const ::nanovdb::Coord ijk(origin[0], origin[1], origin[2]);
@@ -104,6 +112,29 @@ class TreeView : public detail::ValueTypeOf<typename TreeT::BuildType, typename 
     if constexpr (K < depth) {
       log2_[K] = BlockT<K>::TOTAL;
       fill_log2<K + 1>();
+    }
+  }
+
+  static Index3 index_of(const ::nanovdb::Coord& c) { return Index3{c[0], c[1], c[2]}; }
+
+  // Adds a node's active voxels to active_bounds_: an internal node's active tiles whole and
+  // its children's, a leaf's active voxels (none of it read when the box already holds it).
+  template <class NodeT>
+  void include_active(const NodeT& node) {
+    if constexpr (NodeT::LEVEL == 0) {
+      const Index3 origin = index_of(node.origin());
+      const Index3 top = index_of(node.origin().offsetBy(NodeT::DIM - 1));
+      if (active_bounds_.holds(origin, top)) return;
+      for (auto on = node.valueMask().beginOn(); on; ++on) {
+        const Index3 voxel = index_of(node.offsetToGlobalCoord(*on));
+        active_bounds_.include(voxel, voxel);
+      }
+    } else {
+      using ChildT = typename NodeT::ChildNodeType;
+      for (auto on = node.valueMask().beginOn(); on; ++on)  // a child's value bit is not a tile
+        if (!node.childMask().isOn(*on))
+          active_bounds_.include_block(index_of(node.offsetToGlobalCoord(*on)), ChildT::TOTAL);
+      for (auto on = node.childMask().beginOn(); on; ++on) include_active(*node.data()->getChild(*on));
     }
   }
 
@@ -146,7 +177,8 @@ class TreeView : public detail::ValueTypeOf<typename TreeT::BuildType, typename 
 
   const RootT& root_;
   std::array<unsigned, depth> log2_{};
-  tree::BlockBounds bounds_;
+  tree::VoxelBox bounds_;         // the root's children and active tiles
+  tree::VoxelBox active_bounds_;  // the active voxels
 };
 
 /// The view of a grid's tree (the grid must outlive it).

@@ -53,16 +53,26 @@ class TreeView : public detail::ValueTypeOf<typename TreeT::ValueType> {
   /// A node of the tree: the root, an internal node or a leaf, by level.
   using Handle = const void*;
 
-  explicit TreeView(const TreeT& tree) : root_(tree.root()), bounds_(RootT::ChildNodeType::TOTAL) {
+  /// Reads the root's table for the bounds, and every node once for the active voxels' box.
+  explicit TreeView(const TreeT& tree) : root_(tree.root()) {
     fill_log2<0>();
-    const auto include = [&](const ::openvdb::Coord& o) { bounds_.include(Index3{o[0], o[1], o[2]}); };
+    const auto include = [&](const ::openvdb::Coord& o) {
+      bounds_.include_block(Index3{o[0], o[1], o[2]}, RootT::ChildNodeType::TOTAL);
+    };
     for (auto child = root_.cbeginChildOn(); child; ++child) include(child->origin());
     for (auto tile = root_.cbeginValueOn(); tile; ++tile) include(tile.getCoord());
+    ::openvdb::CoordBBox active;  // active tiles whole, leaves by their active voxels
+    if (tree.evalActiveVoxelBoundingBox(active)) {
+      const ::openvdb::Coord& lo = active.min();
+      const ::openvdb::Coord& hi = active.max();
+      active_bounds_.include(Index3{lo[0], lo[1], lo[2]}, Index3{hi[0], hi[1], hi[2]});
+    }
   }
 
   unsigned block_log2(int k) const { return log2_[k]; }
   Handle root() const { return &root_; }
   bool bounds(Index3& lo, Index3& hi) const { return bounds_.get(lo, hi); }
+  bool active_bounds(Index3& lo, Index3& hi) const { return active_bounds_.get(lo, hi); }
 
   tree::NodeState probe(int k, Handle parent, const Index3& origin, Handle& child) const {
     const ::openvdb::Coord xyz(origin[0], origin[1], origin[2]);
@@ -128,7 +138,8 @@ class TreeView : public detail::ValueTypeOf<typename TreeT::ValueType> {
 
   const RootT& root_;
   std::array<unsigned, depth> log2_{};
-  tree::BlockBounds bounds_;
+  tree::VoxelBox bounds_;         // the root's children and active tiles
+  tree::VoxelBox active_bounds_;  // the active voxels
 };
 
 /// The view of a grid's tree (the grid must outlive it).

@@ -1,5 +1,5 @@
 // Exact hierarchical traversal of a sparse tree (tree_view.hpp): the ray is clipped exactly to
-// the tree's bounds, the top level is walked with exact mode at its block size, and a finer
+// the tree's bounds (or, with Clip::active_bounds, to the box of its active voxels), the top level is walked with exact mode at its block size, and a finer
 // exact iterator is restarted only inside the entries of child nodes (run_length_dda.hpp's
 // restart design): the same ray, t0 and t1 the entry's rounded times, the span the exact
 // voxels at the entry's ends (instant.hpp). Active tiles at any level are blocks of active
@@ -64,19 +64,22 @@ struct reads_values<Visitor, std::enable_if_t<Visitor::reads_values>> : std::tru
 /// LineT is the ray's line on the lattice: Line (index space, instant.hpp) or world::WorldLine
 /// (world space through an axis-aligned map, world/world_tree.hpp). Both give the exact
 /// instants' order, rounding and locations the walk needs, and the flat iterator's Crossings.
-/// The ray is checked as validate() does with Ends::infinite.
+/// The ray is checked as validate() does with Ends::infinite. With Clip::active_bounds the walk
+/// starts and ends at the box of active voxels: every active entry (and gap between two) is the
+/// same, the blocks visited are fewer, and start() reports the first voxel of that box's clip.
 template <class T, class View, class LineT = Line>
 class TreeDDA {
  public:
   /// An index-space ray.
-  TreeDDA(const View& view, const Ray<T>& ray, Convention convention, Tiles tiles)
-      : TreeDDA(view, ray, convention, tiles, Line::of(ray, convention)) {}
+  TreeDDA(const View& view, const Ray<T>& ray, Convention convention, Tiles tiles,
+          Clip clip = Clip::tree_bounds)
+      : TreeDDA(view, ray, convention, tiles, Line::of(ray, convention), clip) {}
 
   /// A ray on the lattice `line`, made from this ray in this convention.
   TreeDDA(const View& view, const Ray<T>& ray, Convention convention, Tiles tiles,
-          const LineT& line)
+          const LineT& line, Clip clip = Clip::tree_bounds)
       : view_(view), ray_(ray), line_(line), crossings_(line.crossings(ray)),
-        convention_(convention), tiles_(tiles) {
+        convention_(convention), tiles_(tiles), clip_(clip) {
     static_assert(View::depth >= 1 && View::depth <= 31, "a tree has 1 to 31 levels of blocks");
     VoxelSpan unused;
     error_ = validate(ray, convention, unused, counts_, Ends::infinite);
@@ -172,6 +175,14 @@ class TreeDDA {
     bool has_upcoming = false;
     Instant boundary{};    // where the upcoming entry starts, exactly
     Instant end{};         // where the frame's range ends, exactly
+    // The exact voxels at the range's ends (the clip's, or the parent entry's), which are the
+    // first entry's first voxel and the last entry's last: at an open end of the clip the voxel
+    // at the instant lies outside the range, though maybe inside the entry's block.
+    std::array<std::int64_t, 3> first{};
+    std::array<std::int64_t, 3> last{};
+    bool upcoming_is_first = false;  // the upcoming entry starts the range
+    bool pulled_first = false;       // the entry pulled last starts the range
+    bool pulled_last = false;        // the entry pulled last ends the range
     // The voxel at `boundary` and at the pulled entry's start, once located: an entry descended
     // into after another one was starts where that one ended, so it is located once.
     std::optional<InstantVoxel> boundary_voxel;
@@ -206,22 +217,32 @@ class TreeDDA {
     frame.boundary = start;
     frame.boundary_voxel.reset();
     frame.end = end;
+    frame.first = first;
+    frame.last = last;
+    frame.upcoming_is_first = true;
     frame.has_upcoming = frame.dda->next(frame.upcoming);
   }
 
   // Opens `frame` over the entry just pulled from `parent`, with the entry's exact voxels at its
-  // ends: at the start instant unless that voxel lies outside the entry's block (the run is
-  // open there), then just after it; the end likewise.
+  // ends: the parent range's own where the entry starts or ends it; elsewhere the voxel at the
+  // start instant unless it lies outside the entry's block (the run is open there), then the
+  // one just after it; the end likewise.
   void descend(Frame& parent, Frame& frame, int k, Handle node, bool all_active,
                const Entry<T>& entry, unsigned level, const Instant& start, const Instant& end) {
-    const InstantVoxel at_start =
-        parent.start_voxel ? *parent.start_voxel : locate_voxel(line_, start, counts_);
-    std::array<std::int64_t, 3> first = at_start.at;
-    if (!inside(first, entry.ijk, level)) first = at_start.on(Side::after, line_);
-    const InstantVoxel at_end = locate_voxel(line_, end, counts_);
-    parent.boundary_voxel = at_end;  // pull() made `end` the parent's boundary
-    std::array<std::int64_t, 3> last = at_end.at;
-    if (!inside(last, entry.ijk, level)) last = at_end.on(Side::before, line_);
+    std::array<std::int64_t, 3> first = parent.first;
+    if (!parent.pulled_first) {
+      const InstantVoxel at_start =
+          parent.start_voxel ? *parent.start_voxel : locate_voxel(line_, start, counts_);
+      first = at_start.at;
+      if (!inside(first, entry.ijk, level)) first = at_start.on(Side::after, line_);
+    }
+    std::array<std::int64_t, 3> last = parent.last;
+    if (!parent.pulled_last) {
+      const InstantVoxel at_end = locate_voxel(line_, end, counts_);
+      parent.boundary_voxel = at_end;  // pull() made `end` the parent's boundary
+      last = at_end.at;
+      if (!inside(last, entry.ijk, level)) last = at_end.on(Side::before, line_);
+    }
     open(frame, k, node, all_active, start, end, entry.t_enter, entry.t_exit, first, last);
   }
 
@@ -236,20 +257,24 @@ class TreeDDA {
     if (!frame.has_upcoming) return false;
     entry = frame.upcoming;
     start = frame.boundary;
+    frame.pulled_first = frame.upcoming_is_first;
+    frame.upcoming_is_first = false;
     frame.start_voxel = frame.boundary_voxel;
     frame.has_upcoming = frame.dda->next(frame.upcoming);
+    frame.pulled_last = !frame.has_upcoming;
     end = frame.has_upcoming ? transition(line_, entry.ijk, frame.upcoming.ijk) : frame.end;
     frame.boundary = end;
     frame.boundary_voxel.reset();
     return true;
   }
 
-  // Narrows [start, end] to the instants at which the exact point is in the view's bounds,
-  // and sets the voxels there; false when there are none.
+  // Narrows [start, end] to the instants at which the exact point is in the view's bounds (or
+  // its active voxels' box), and sets the voxels there; false when there are none.
   bool clip(Instant& start, Instant& end, std::array<std::int64_t, 3>& first,
             std::array<std::int64_t, 3>& last) {
     Index3 lo{}, hi{};
-    if (!view_.bounds(lo, hi)) return false;
+    const bool any = clip_ == Clip::active_bounds ? view_.active_bounds(lo, hi) : view_.bounds(lo, hi);
+    if (!any) return false;
     bool start_closed = true, end_closed = true;
     for (int a = 0; a < 3; ++a) {
       // Voxels lo .. hi span [lo - h, hi + 1 - h) in index space: the lower face belongs to
@@ -292,6 +317,7 @@ class TreeDDA {
   Crossings crossings_;
   Convention convention_;
   Tiles tiles_;
+  Clip clip_;
   RayError error_ = RayError::none;
   exact::PathCounts counts_;
   std::array<Frame, View::depth + 1> frames_{};

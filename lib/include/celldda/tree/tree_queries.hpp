@@ -1,6 +1,9 @@
 // The queries a renderer asks of a tree, each a thin visitor over TreeDDA (tree_dda.hpp), so
 // each has its times bit for bit from the flat exact level-0 traversal of the same ray (that
-// header's invariant). Each sink returns false to stop early; no query allocates. The same
+// header's invariant). Each sink returns false to stop early; no query allocates. The queries
+// of active voxels, first hit and spans read active entries only, so they clip to the active
+// voxels' box (Clip::active_bounds) and skip the blocks outside it; the nodes query clips to
+// the tree's bounds, as its answer is defined (contract section 9). The same
 // queries for world-space rays are in world/world_tree.hpp.
 #pragma once
 
@@ -35,9 +38,9 @@ struct Forward {
 
 template <class T, class View, class LineT, class OnActive, class OnNode, class OnGap>
 QueryResult run_query(const View& view, const Ray<T>& ray, Convention convention,
-                      const LineT& line, Tiles tiles, OnActive on_active, OnNode on_node,
-                      OnGap on_gap) {
-  TreeDDA<T, View, LineT> dda(view, ray, convention, tiles, line);
+                      const LineT& line, Tiles tiles, Clip clip, OnActive on_active,
+                      OnNode on_node, OnGap on_gap) {
+  TreeDDA<T, View, LineT> dda(view, ray, convention, tiles, line, clip);
   Forward<T, OnActive, OnNode, OnGap> visitor{on_active, on_node, on_gap};
   QueryResult result;
   result.error = dda.error();
@@ -52,7 +55,8 @@ template <class T, class View, class LineT, class Sink>
 QueryResult for_each_active(const View& view, const Ray<T>& ray, Convention convention,
                             const LineT& line, Tiles tiles, Sink&& sink) {
   return run_query(
-      view, ray, convention, line, tiles, [&](const ActiveEntry<T>& e) { return sink(e); },
+      view, ray, convention, line, tiles, Clip::active_bounds,
+      [&](const ActiveEntry<T>& e) { return sink(e); },
       [](const NodeVisit<T>&) { return true; }, [] { return true; });
 }
 
@@ -80,7 +84,7 @@ QueryResult for_each_span(const View& view, const Ray<T>& ray, Convention conven
     return go_on;
   };
   QueryResult result = run_query(
-      view, ray, convention, line, Tiles::whole,
+      view, ray, convention, line, Tiles::whole, Clip::active_bounds,
       [&](const ActiveEntry<T>& e) {
         if (open) {
           open->t_exit = e.t_exit;
@@ -98,7 +102,8 @@ template <class T, class View, class LineT, class Sink>
 QueryResult for_each_node(const View& view, const Ray<T>& ray, Convention convention,
                           const LineT& line, Sink&& sink) {
   return run_query(
-      view, ray, convention, line, Tiles::whole, [](const ActiveEntry<T>&) { return true; },
+      view, ray, convention, line, Tiles::whole, Clip::tree_bounds,
+      [](const ActiveEntry<T>&) { return true; },
       [&](const NodeVisit<T>& v) { return sink(v); }, [] { return true; });
 }
 

@@ -13,6 +13,11 @@
 //   bool bounds(Index3& lo, Index3& hi) const;
 //                                        an inclusive voxel box that holds every level-0 block
 //                                        that is a child or an active tile; false when none is
+//   bool active_bounds(Index3& lo, Index3& hi) const;
+//                                        an inclusive voxel box inside bounds() that holds every
+//                                        active voxel (those of active tiles included); false
+//                                        when there is none. Any such box gives the same
+//                                        answers; a tight one lets the walk skip more
 //   NodeState probe(int k, Handle parent, const Index3& origin, Handle& child) const;
 //                                        for k < depth, the level-k block with origin `origin`
 //                                        inside the node `parent` (root() for k = 0), setting
@@ -50,6 +55,13 @@ inline constexpr bool has_values_v = has_values<View>::value;
 /// The value types a view may offer: arithmetic, not bool (a bool or a mask has no sign).
 template <class V>
 inline constexpr bool is_scalar_value_v = std::is_arithmetic_v<V> && !std::is_same_v<V, bool>;
+
+/// The box a traversal clips the ray to.
+enum class Clip : std::uint8_t {
+  tree_bounds,    ///< the tree's bounds (view.bounds()): every block there is visited
+  active_bounds,  ///< the active voxels' box (view.active_bounds()), inside the tree's bounds:
+                  ///< the same active entries, fewer blocks visited
+};
 
 /// What a tree holds at a block or voxel.
 enum class NodeState : std::uint8_t {
