@@ -279,6 +279,38 @@ INSTANTIATE_TEST_SUITE_P(
                       Config{"near_int32_bottom", {5, 3, 1}, {12, 6, 3}, int32_bottom + 200}),
     [](const auto& test) { return std::string(test.param.name); });
 
+// Runs of consecutive children, where a stopped finer iterator goes on into the next entry
+// instead of restarting, broken by inactive leaves, where it restarts; rays from lattice
+// points with integer directions, so they pass through block edges and corners exactly and the
+// lists at every level have ties and zero-length entries at the blocks' ends. Every voxel of
+// 0 .. 15 on each axis is active but for the 2-blocks whose index sum is a multiple of 5.
+TEST(TreeTraversalRuns, ConsecutiveChildrenThroughBlockCornersAreTheFlatTraversalFiltered) {
+  testing::SetTree<3> tree({4, 2, 1});
+  for (int x = 0; x < 16; ++x)
+    for (int y = 0; y < 16; ++y)
+      for (int z = 0; z < 16; ++z)
+        if ((x / 2 + y / 2 + z / 2) % 5 != 0) tree.add_voxel({x, y, z});
+  const std::array<std::array<double, 3>, 8> directions{{
+      {1, 1, 0}, {1, 1, 1}, {2, 1, 0}, {1, -1, 1}, {-1, -2, 1}, {3, 1, 2}, {-2, 2, -1}, {1, 0, 0}}};
+  const std::array<std::array<double, 3>, 4> origins{{{0, 0, 0}, {8, 8, 8}, {4, 12, 2}, {16, 0, 8}}};
+  tally = {};
+  for (Convention convention : {Convention::cell, Convention::node}) {
+    const double h = convention == Convention::cell ? 0.5 : 0;
+    for (const auto& d : directions)
+      for (const auto& o : origins) {
+        // Back from o to outside the tree, then across it: the clip starts on a lattice point.
+        Ray<double> ray{{o[0] - 20 * d[0] - h, o[1] - 20 * d[1] - h, o[2] - 20 * d[2] - h}, d, 0, 40};
+        EXPECT_TRUE(check_ray(tree, ray, ray, convention));
+        const Ray<float> ray_f{{float(ray.origin[0]), float(ray.origin[1]), float(ray.origin[2])},
+                               {float(d[0]), float(d[1]), float(d[2])}, 0, 40};
+        EXPECT_TRUE(check_ray(tree, ray_f, ray_f, convention));
+        if (HasFailure()) return;
+      }
+  }
+  EXPECT_GT(tally.active, 1000u);
+  EXPECT_GT(tally.zero_length, 0u);
+}
+
 // OpenVDB #1710: a semi-infinite ray over an empty tree ends at once, with nothing.
 TEST(TreeTraversalSemiInfinite, EmptyTreeEndsAtOnce) {
   const testing::SetTree<3> empty({12, 7, 3});

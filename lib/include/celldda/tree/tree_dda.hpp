@@ -1,9 +1,13 @@
 // Exact hierarchical traversal of a sparse tree (tree_view.hpp): the ray is clipped exactly to
-// the tree's bounds (or, with Clip::active_bounds, to the box of its active voxels), the top level is walked with exact mode at its block size, and a finer
-// exact iterator is restarted only inside the entries of child nodes (run_length_dda.hpp's
-// restart design): the same ray, t0 and t1 the entry's rounded times, the span the exact
-// voxels at the entry's ends (instant.hpp). Active tiles at any level are blocks of active
-// voxels; inactive tiles and absent children are passed over whole, their voxels never visited.
+// the tree's bounds (or, with Clip::active_bounds, to the box of its active voxels), the top
+// level is walked with exact mode at its block size, and a finer exact iterator is started only
+// inside the entries of child nodes (run_length_dda.hpp's restart design): the same ray, t0 the
+// entry's rounded enter time and t1 the clipped ray's, from the exact voxel at the entry's start
+// (instant.hpp) to the clipped ray's last voxel. It stops where its next entry leaves the
+// entry's block; when the parent's next entry is descended into at the same level, the stopped
+// iterator goes on into it, so a run of consecutive children costs one start, not one each.
+// Active tiles at any level are blocks of active voxels; inactive tiles and absent children are
+// passed over whole, their voxels never visited.
 //
 // Invariant: for a ray the flat traversal accepts, every active voxel is reported with exactly
 // the t_enter and t_exit, bit for bit, that the flat exact level-0 traversal of the same ray
@@ -11,10 +15,11 @@
 // included; a tile reported whole has its first voxel's t_enter and its last voxel's t_exit,
 // and a visited node the times of the flat exact traversal at its level. (One exception to
 // "bit for bit": an exact time 0 may come out as -0 where the flat list has +0 or back, since
-// 0 / d takes the sign of whichever tied axis a list reads; as values they are equal.) It holds because
-// every time reported is a crossing instant (or t0, t1) correctly rounded, and every list
-// restarted inside an entry is that entry's part of the finer list: a finer iterator's first
-// and last voxels are the exact voxels at the entry's exact end instants.
+// 0 / d takes the sign of whichever tied axis a list reads; as values they are equal.) It holds
+// because every time reported is a crossing instant (or t0, t1) correctly rounded, and every
+// finer list started inside an entry is the flat finer list from that entry's first voxel on: a
+// block is convex, so the entry's part of it is the run of its entries inside the block, and
+// the run after it starts the next block's part.
 //
 // Semi-infinite rays: t1 = +inf is taken as the largest finite T, t0 = -inf as the lowest (so
 // every reported time is finite); a ray that misses the tree's bounds, an empty tree included,
@@ -97,23 +102,24 @@ class TreeDDA {
   bool run(Visitor& visitor) {
     if (error_ != RayError::none) return true;
     Instant start{-1, static_cast<double>(ray_.t0)}, end{-1, static_cast<double>(ray_.t1)};
-    std::array<std::int64_t, 3> first{}, last{};
-    if (!clip(start, end, first, last)) return true;
+    std::array<std::int64_t, 3> first{};
+    if (!clip(start, end, first, last_)) return true;
     if constexpr (detail::reads_values<Visitor>::value) {
       static_assert(has_values_v<View>, "a visitor that reads values needs a view with values");
       const Index3 voxel{static_cast<std::int32_t>(first[0]), static_cast<std::int32_t>(first[1]),
                          static_cast<std::int32_t>(first[2])};  // inside the bounds: int32
       if (!visitor.start(voxel, round_instant<T>(line_, start, counts_))) return false;
     }
+    t_exit_ = round_instant<T>(line_, end, counts_);
     int top = 0;
-    open(frames_[0], 0, view_.root(), false, start, end,
-         round_instant<T>(line_, start, counts_), round_instant<T>(line_, end, counts_), first,
-         last);
+    open(frames_[0], 0, view_.root(), false, start, round_instant<T>(line_, start, counts_), first);
+    frames_[0].in_block = false;
+    for (int i = 1; i <= View::depth; ++i) frames_[i].continues = false;
     while (top >= 0) {
       Frame& frame = frames_[top];
       Entry<T> entry;
-      Instant entry_start, entry_end;
-      if (!pull(frame, entry, entry_start, entry_end)) {
+      Instant entry_start;
+      if (!pull(frame, entry, entry_start)) {
         --top;
         continue;
       }
@@ -135,18 +141,29 @@ class TreeDDA {
       const NodeState state = view_.probe(frame.k, frame.node, entry.ijk, child);
       if (!visitor.node(NodeVisit<T>{entry.ijk, entry.t_enter, entry.t_exit, level, state}))
         return false;
+      Frame& below = frames_[top + 1];  // top < depth: a frame of blocks is above the voxels'
       if (state == NodeState::inactive) {
+        below.continues = false;
         if (!visitor.gap()) return false;
       } else if (state == NodeState::active && tiles_ == Tiles::whole) {
+        below.continues = false;
         if (!report(visitor, ActiveEntry<T>{entry.ijk, entry.t_enter, entry.t_exit, level},
                     frame.k, frame.node, entry.ijk))
           return false;
       } else {
         const bool tile = state == NodeState::active;
         const int k = tile ? View::depth : frame.k + 1;
-        Frame& below = frames_[top + 1];
-        descend(frame, below, k, tile ? frame.node : child, tile, entry, level, entry_start,
-                entry_end);
+        const Handle node = tile ? frame.node : child;
+        if (below.continues && below.k == k) {
+          below.continues = false;  // its list goes on into this entry: no restart
+          below.node = node;
+          below.all_active = tile;
+        } else {
+          descend(frame, below, k, node, tile, entry, level, entry_start);
+          if (top + 2 <= View::depth) frames_[top + 2].continues = false;
+        }
+        below.block_origin = entry.ijk;
+        below.block_level = level;
         below.tile_k = frame.k;  // read by the voxels of a tile only
         below.tile_origin = entry.ijk;
         ++top;
@@ -162,8 +179,11 @@ class TreeDDA {
   using Handle = typename View::Handle;
   using Crossings = typename LineT::template Crossings<T>;
 
-  // One level's iterator over one entry (or the clipped ray), with a look-ahead entry: the
-  // next entry's block tells which face the current one is left by, hence its exact end.
+  // One level's iterator from one entry's first voxel to the end of the clipped ray, with a
+  // look-ahead entry. It stops where the look-ahead leaves the entry's block (a block is convex,
+  // so the ray's finer entries in it are consecutive); the iterator then holds the finer list
+  // of the next block on, which the parent's next entry, when it is descended into at the same
+  // level, continues instead of restarting (no location, no set-up).
   struct Frame {
     std::optional<RunLengthDDA<T, Crossings>> dda;
     int k = 0;             // the view's level of the entries: depth for voxels
@@ -171,22 +191,19 @@ class TreeDDA {
     bool all_active = false;  // voxels of an active tile
     int tile_k = 0;           // that tile's level and origin in `node`, for its value
     Index3 tile_origin{};
+    bool in_block = true;      // false for the top frame, which has the whole clipped ray
+    Index3 block_origin{};     // the block (the parent's entry) the entries lie in
+    unsigned block_level = 0;
     Entry<T> upcoming{};
     bool has_upcoming = false;
     Instant boundary{};    // where the upcoming entry starts, exactly
-    Instant end{};         // where the frame's range ends, exactly
-    // The exact voxels at the range's ends (the clip's, or the parent entry's), which are the
-    // first entry's first voxel and the last entry's last: at an open end of the clip the voxel
-    // at the instant lies outside the range, though maybe inside the entry's block.
+    // The exact voxel at the range's start (the clip's, or the parent entry's): the first
+    // entry's first voxel. At an open start of the clip the voxel at the instant lies outside
+    // the range, though maybe inside the entry's block.
     std::array<std::int64_t, 3> first{};
-    std::array<std::int64_t, 3> last{};
     bool upcoming_is_first = false;  // the upcoming entry starts the range
     bool pulled_first = false;       // the entry pulled last starts the range
-    bool pulled_last = false;        // the entry pulled last ends the range
-    // The voxel at `boundary` and at the pulled entry's start, once located: an entry descended
-    // into after another one was starts where that one ended, so it is located once.
-    std::optional<InstantVoxel> boundary_voxel;
-    std::optional<InstantVoxel> start_voxel;
+    bool continues = false;  // stopped at its block's end, the next block's first entry upcoming
   };
 
   // An active voxel or tile to the visitor, with the value `probe(k, node, where)` addresses
@@ -203,68 +220,62 @@ class TreeDDA {
 
   unsigned level_of(int k) const { return k == View::depth ? 0 : view_.block_log2(k); }
 
-  void open(Frame& frame, int k, Handle node, bool all_active, const Instant& start,
-            const Instant& end, T t_enter, T t_exit, const std::array<std::int64_t, 3>& first,
-            const std::array<std::int64_t, 3>& last) {
+  // Starts `frame`'s iterator at the voxel `first`, at the exact instant `start` (rounded:
+  // t_enter), to the clipped ray's end.
+  void open(Frame& frame, int k, Handle node, bool all_active, const Instant& start, T t_enter,
+            const std::array<std::int64_t, 3>& first) {
     VoxelSpan span;
     span.first = first;
-    span.last = last;
-    const Ray<T> restarted{ray_.origin, ray_.direction, t_enter, t_exit};
+    span.last = last_;
+    const Ray<T> restarted{ray_.origin, ray_.direction, t_enter, t_exit_};
     frame.dda.emplace(restarted, Grid{convention_, level_of(k)}, span, crossings_);
     frame.k = k;
     frame.node = node;
     frame.all_active = all_active;
+    frame.in_block = true;
     frame.boundary = start;
-    frame.boundary_voxel.reset();
-    frame.end = end;
     frame.first = first;
-    frame.last = last;
     frame.upcoming_is_first = true;
+    frame.continues = false;
     frame.has_upcoming = frame.dda->next(frame.upcoming);
   }
 
-  // Opens `frame` over the entry just pulled from `parent`, with the entry's exact voxels at its
-  // ends: the parent range's own where the entry starts or ends it; elsewhere the voxel at the
-  // start instant unless it lies outside the entry's block (the run is open there), then the
-  // one just after it; the end likewise.
-  void descend(Frame& parent, Frame& frame, int k, Handle node, bool all_active,
-               const Entry<T>& entry, unsigned level, const Instant& start, const Instant& end) {
+  // Opens `frame` over the entry just pulled from `parent`, which starts at the exact instant
+  // `start`, from the entry's exact first voxel: the parent range's own where the entry starts
+  // it; elsewhere the voxel at `start` unless it lies outside the entry's block (the run is
+  // open there), then the one just after it.
+  void descend(const Frame& parent, Frame& frame, int k, Handle node, bool all_active,
+               const Entry<T>& entry, unsigned level, const Instant& start) {
     std::array<std::int64_t, 3> first = parent.first;
     if (!parent.pulled_first) {
-      const InstantVoxel at_start =
-          parent.start_voxel ? *parent.start_voxel : locate_voxel(line_, start, counts_);
+      const InstantVoxel at_start = locate_voxel(line_, start, counts_);
       first = at_start.at;
       if (!inside(first, entry.ijk, level)) first = at_start.on(Side::after, line_);
     }
-    std::array<std::int64_t, 3> last = parent.last;
-    if (!parent.pulled_last) {
-      const InstantVoxel at_end = locate_voxel(line_, end, counts_);
-      parent.boundary_voxel = at_end;  // pull() made `end` the parent's boundary
-      last = at_end.at;
-      if (!inside(last, entry.ijk, level)) last = at_end.on(Side::before, line_);
-    }
-    open(frame, k, node, all_active, start, end, entry.t_enter, entry.t_exit, first, last);
+    open(frame, k, node, all_active, start, entry.t_enter, first);
   }
 
-  static bool inside(const std::array<std::int64_t, 3>& voxel, const Index3& origin,
-                     unsigned level) {
+  template <class Index>
+  static bool inside(const std::array<Index, 3>& voxel, const Index3& origin, unsigned level) {
     for (int a = 0; a < 3; ++a)
       if (block_of(voxel[a], level) != block_of(origin[a], level)) return false;
     return true;
   }
 
-  bool pull(Frame& frame, Entry<T>& entry, Instant& start, Instant& end) {
+  // The frame's next entry and the exact instant it starts; false at the end of the clipped
+  // ray or of the frame's block (then the frame continues).
+  bool pull(Frame& frame, Entry<T>& entry, Instant& start) {
     if (!frame.has_upcoming) return false;
+    if (frame.in_block && !inside(frame.upcoming.ijk, frame.block_origin, frame.block_level)) {
+      frame.continues = true;
+      return false;
+    }
     entry = frame.upcoming;
     start = frame.boundary;
     frame.pulled_first = frame.upcoming_is_first;
     frame.upcoming_is_first = false;
-    frame.start_voxel = frame.boundary_voxel;
     frame.has_upcoming = frame.dda->next(frame.upcoming);
-    frame.pulled_last = !frame.has_upcoming;
-    end = frame.has_upcoming ? transition(line_, entry.ijk, frame.upcoming.ijk) : frame.end;
-    frame.boundary = end;
-    frame.boundary_voxel.reset();
+    if (frame.has_upcoming) frame.boundary = transition(line_, entry.ijk, frame.upcoming.ijk);
     return true;
   }
 
@@ -320,6 +331,8 @@ class TreeDDA {
   Clip clip_;
   RayError error_ = RayError::none;
   exact::PathCounts counts_;
+  std::array<std::int64_t, 3> last_{};  // the clipped ray's last voxel and exit time
+  T t_exit_ = 0;
   std::array<Frame, View::depth + 1> frames_{};
 };
 
