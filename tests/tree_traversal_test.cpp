@@ -4,7 +4,8 @@
 // expanded and whole), the first active voxel, the spans and the nodes visited at every level.
 // Trees with small blocks (so that rays cross many of them) and OpenVDB's sizes, near the
 // origin and near both ends of int32; both conventions, both precisions; early stops;
-// semi-infinite rays (OpenVDB #1710) over empty and tiled trees; rays on the bounds' faces.
+// semi-infinite rays (OpenVDB #1710) over empty and tiled trees; rays on the faces of the
+// bounds and of the active voxels' box; runs of consecutive children through block corners.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -220,6 +221,22 @@ testing::SetTree<3> build(const std::array<unsigned, 3>& log2, const testing::Tr
   return tree;
 }
 
+// A ray given in node coordinates, moved to `convention`'s (the cell convention's are h lower).
+Ray<double> in_convention(Ray<double> ray, Convention convention) {
+  for (double& x : ray.origin) x -= index_offset(convention);
+  return ray;
+}
+
+// check_ray on the ray and on its float copy (every value here is exact in float).
+void check_in_both_precisions(const testing::SetTree<3>& tree, const Ray<double>& ray,
+                              Convention convention) {
+  EXPECT_TRUE(check_ray(tree, ray, ray, convention));
+  const Ray<float> ray_f{{float(ray.origin[0]), float(ray.origin[1]), float(ray.origin[2])},
+                         {float(ray.direction[0]), float(ray.direction[1]), float(ray.direction[2])},
+                         float(ray.t0), float(ray.t1)};
+  EXPECT_TRUE(check_ray(tree, ray_f, ray_f, convention));
+}
+
 struct Config {
   const char* name;
   std::array<unsigned, 3> log2;
@@ -295,15 +312,12 @@ TEST(TreeTraversalRuns, ConsecutiveChildrenThroughBlockCornersAreTheFlatTraversa
   const std::array<std::array<double, 3>, 4> origins{{{0, 0, 0}, {8, 8, 8}, {4, 12, 2}, {16, 0, 8}}};
   tally = {};
   for (Convention convention : {Convention::cell, Convention::node}) {
-    const double h = convention == Convention::cell ? 0.5 : 0;
     for (const auto& d : directions)
       for (const auto& o : origins) {
         // Back from o to outside the tree, then across it: the clip starts on a lattice point.
-        Ray<double> ray{{o[0] - 20 * d[0] - h, o[1] - 20 * d[1] - h, o[2] - 20 * d[2] - h}, d, 0, 40};
-        EXPECT_TRUE(check_ray(tree, ray, ray, convention));
-        const Ray<float> ray_f{{float(ray.origin[0]), float(ray.origin[1]), float(ray.origin[2])},
-                               {float(d[0]), float(d[1]), float(d[2])}, 0, 40};
-        EXPECT_TRUE(check_ray(tree, ray_f, ray_f, convention));
+        check_in_both_precisions(
+            tree, in_convention({{o[0] - 20 * d[0], o[1] - 20 * d[1], o[2] - 20 * d[2]}, d, 0, 40}, convention),
+            convention);
         if (HasFailure()) return;
       }
   }
@@ -392,15 +406,9 @@ TEST(TreeTraversalClip, RaysOnTheBoundsFacesAreTheFlatTraversalFiltered) {
       {"touches the upper corner", {17, 17, 0.5}, {-1, -1, 0}, 0, 1},
   };
   for (Convention convention : {Convention::cell, Convention::node}) {
-    const double h = convention == Convention::cell ? 0.5 : 0;
     for (const Case& c : cases) {
-      Ray<double> ray{c.o, c.d, c.t0, c.t1};
-      for (double& x : ray.origin) x -= h;
       SCOPED_TRACE(c.what);
-      EXPECT_TRUE(check_ray(tree, ray, ray, convention));
-      const Ray<float> ray_f{{float(ray.origin[0]), float(ray.origin[1]), float(ray.origin[2])},
-                             {float(c.d[0]), float(c.d[1]), float(c.d[2])}, float(c.t0), float(c.t1)};
-      EXPECT_TRUE(check_ray(tree, ray_f, ray_f, convention));
+      check_in_both_precisions(tree, in_convention({c.o, c.d, c.t0, c.t1}, convention), convention);
     }
   }
 }
@@ -435,12 +443,10 @@ TEST(TreeTraversalClip, RaysOnTheActiveBoxFacesAreTheFlatTraversalFiltered) {
       {"through the lower corner", {4, 5, 6}, {1, 1, 1}, 0, 2, 1},
   };
   for (Convention convention : {Convention::cell, Convention::node}) {
-    const double h = convention == Convention::cell ? 0.5 : 0;
     for (const Case& c : cases) {
-      Ray<double> ray{c.o, c.d, c.t0, c.t1};
-      for (double& x : ray.origin) x -= h;
       SCOPED_TRACE(c.what);
-      EXPECT_TRUE(check_ray(tree, ray, ray, convention));
+      const Ray<double> ray = in_convention({c.o, c.d, c.t0, c.t1}, convention);
+      check_in_both_precisions(tree, ray, convention);
       EXPECT_EQ(tree_active(tree, ray, convention, Tiles::expanded).size(), c.active);
     }
   }
