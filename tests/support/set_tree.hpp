@@ -3,7 +3,6 @@
 // of it (is this voxel active? is this block a child?), answered from the sets, not by walking.
 #pragma once
 
-#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <set>
@@ -30,18 +29,10 @@ class SetTree {
   Handle root() const { return 0; }
 
   bool bounds(Index3& lo, Index3& hi) const {
-    bool any = false;
-    for (const auto* blocks : {&children_[0], &tiles_[0]}) {
-      for (const Index3& b : *blocks) {
-        for (int a = 0; a < 3; ++a) {
-          const std::int32_t top = static_cast<std::int32_t>(b[a] + ((std::int64_t{1} << log2_[0]) - 1));
-          lo[a] = any ? std::min(lo[a], b[a]) : b[a];
-          hi[a] = any ? std::max(hi[a], top) : top;
-        }
-        any = true;
-      }
-    }
-    return any;
+    tree::VoxelBox box;
+    for (const auto* blocks : {&children_[0], &tiles_[0]})
+      for (const Index3& b : *blocks) box.include_block(b, log2_[0]);
+    return box.get(lo, hi);
   }
 
   // Every tile and voxel added lies inside a child of every level above it (add_tile and
