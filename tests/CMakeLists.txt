@@ -6,6 +6,7 @@ include(GoogleTest)
 # and one test can be built and run alone (scripts/mutants builds a mutant's known killer first).
 set(celldda_unit_test_files
   contract_examples_test.cpp
+  end_location_test.cpp
   enum_names_test.cpp
   error_free_test.cpp
   exact_accumulator_test.cpp

@@ -50,31 +50,12 @@ class RunLengthDDA {
       : crossings_(crossings), enter_(ray.t0), t1_(ray.t1) {
     const std::int64_t edge = std::int64_t{1} << grid.level;
     const double h = index_offset(grid.convention);
-    for (int a = 0; a < 3; ++a) {
-      Axis& axis = axis_[a];
-      const std::int64_t first = block_of(span.first[a], grid.level);
-      const std::int64_t last = block_of(span.last[a], grid.level);
-      current_[a] = first * edge;
-      // Block b spans [b D - h, (b + 1) D - h); moving + it is left at its upper boundary,
-      // moving - at its lower one. Boundaries are multiples of 1/2 below 2^33: exact.
-      double boundary = 0;
-      if (last > first) {
-        axis.crossings_left = last - first;
-        axis.index_step = edge;
-        boundary = static_cast<double>((first + 1) * edge) - h;
-        positive_axes_ |= 1u << a;
-      } else if (last < first) {
-        axis.crossings_left = first - last;
-        axis.index_step = -edge;
-        boundary = static_cast<double>(first * edge) - h;
-      }
-      axis.boundary_step = static_cast<double>(axis.index_step);
-      if (axis.crossings_left > 0) axis.next = crossings_.crossing(a, boundary);
-      if (axis.crossings_left > 1) {
-        axis.following_boundary = boundary + axis.boundary_step;
-        axis.following = crossings_.crossing(a, axis.following_boundary);
-      }
-    }
+    const auto set_up = [&](int a) {
+      set_up_axis(a, block_of(span.first[a], grid.level), block_of(span.last[a], grid.level), edge, h);
+    };
+    set_up(0);  // unrolled: a loop's exit is one more branch to mispredict
+    set_up(1);
+    set_up(2);
   }
 
   /// The next entry; false once the list is exhausted.
@@ -125,14 +106,47 @@ class RunLengthDDA {
   using Time = decltype(Crossing::time);  // T, or wider (fast mode in float orders by double)
   static constexpr Time never = std::numeric_limits<Time>::infinity();
 
+  // Every member is set by set_up_axis (no default values: zeroing the three axes first would
+  // cost a set-up as much as a few of its crossings).
   struct Axis {
-    Crossing next{never};            // the next crossing; time `never` when none is left
-    Crossing following{never};       // the one after it, when crossings_left > 1
-    double following_boundary = 0;
-    double boundary_step = 0;        // +-D
-    std::int64_t index_step = 0;     // +-D, 0 when the axis never crosses
-    std::int64_t crossings_left = 0;
+    Crossing next;               // the next crossing; time `never` when none is left
+    Crossing following;          // the one after it, when crossings_left > 1, else `never`
+    double following_boundary;
+    double boundary_step;        // +-D
+    std::int64_t index_step;     // +-D, 0 when the axis never crosses
+    std::int64_t crossings_left;
   };
+
+  // Axis a from block `first` to block `last` (block origins are multiples of `edge`). The
+  // direction's sign is selected, not branched on: a set-up is a few dozen instructions, and a
+  // mispredicted branch on a random direction would cost as much as all of them.
+  CELLDDA_HOT_INLINE void set_up_axis(int a, std::int64_t first, std::int64_t last, std::int64_t edge,
+                                      double h) {
+    Axis& axis = axis_[a];
+    const bool up = last > first;
+    const std::int64_t sign = static_cast<std::int64_t>(up) - static_cast<std::int64_t>(last < first);
+    current_[a] = first * edge;
+    axis.crossings_left = (last - first) * sign;
+    axis.index_step = edge * sign;
+    axis.boundary_step = static_cast<double>(axis.index_step);
+    positive_axes_ |= static_cast<unsigned>(up) << a;
+    if (axis.crossings_left == 0) {
+      axis.next = axis.following = Crossing{never};
+      axis.following_boundary = 0;
+      return;
+    }
+    // Block b spans [b D - h, (b + 1) D - h); moving + it is left at its upper boundary,
+    // moving - at its lower one. Boundaries are multiples of 1/2 below 2^33: exact.
+    const double boundary = static_cast<double>((first + up) * edge) - h;
+    axis.next = crossings_.crossing(a, boundary);
+    // With one crossing left there is no following one: rather than branch on that, this
+    // rounds the same crossing again (a rounding costs less than a mispredicted branch) and
+    // drops its time.
+    const bool more = axis.crossings_left > 1;
+    axis.following_boundary = boundary + axis.boundary_step * static_cast<double>(more);
+    axis.following = crossings_.crossing(a, axis.following_boundary);
+    axis.following.time = exact::select(more, axis.following.time, never);
+  }
 
   // Of the axes in `axes` (two or three, equal rounded times), those whose crossings are
   // truly the earliest.
@@ -179,7 +193,7 @@ class RunLengthDDA {
   }
 
   Crossings crossings_;
-  std::array<Axis, 3> axis_{};
+  std::array<Axis, 3> axis_;
   std::array<std::int64_t, 3> current_{};
   unsigned positive_axes_ = 0;
   T enter_;

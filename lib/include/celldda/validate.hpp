@@ -55,6 +55,12 @@ RayError validate(const Ray<T>& ray, Convention convention, VoxelSpan& span,
   constexpr std::int64_t lowest = std::numeric_limits<std::int32_t>::min();
   constexpr std::int64_t highest = std::numeric_limits<std::int32_t>::max();
   if (ends != Ends::located) return RayError::none;
+  const std::array<double, 3> origin{ray.origin[0], ray.origin[1], ray.origin[2]};
+  const std::array<double, 3> direction{ray.direction[0], ray.direction[1], ray.direction[2]};
+  if (exact::locate_ends_quickly(origin, direction, ray.t0, ray.t1, h, span.first, span.last)) {
+    counts.locations += 6;
+    return RayError::none;
+  }
   for (int a = 0; a < 3; ++a) {
     const double o = ray.origin[a], d = ray.direction[a];
     const exact::Located first = exact::locate(o, d, ray.t0, h, counts);

@@ -56,6 +56,14 @@ T from_bits(bits_of<T> b) {
   return x;
 }
 
+/// `condition ? x : y`, chosen on the bits: compilers keep a conditional expression on
+/// floating-point values as a branch, which on a data-dependent condition mispredicts.
+template <class T>
+CELLDDA_HOT_INLINE T select(bool condition, T x, T y) {
+  const bits_of<T> mask = bits_of<T>{0} - static_cast<bits_of<T>>(condition);
+  return from_bits<T>((to_bits(x) & mask) | (to_bits(y) & ~mask));
+}
+
 /// The next representable T above x (x finite and below the largest finite value).
 template <class T>
 T next_up(T x) {
