@@ -149,26 +149,37 @@ inline int point_minus(const Line& line, const Instant& instant, double time, in
 
 }  // namespace detail
 
-/// sign(t_x - t_y) exactly, -1, 0 or +1. Values may be infinite; crossings are finite.
-inline int compare(const Line& line, const Instant& x, const Instant& y,
-                   exact::PathCounts& counts) {
-  if (x.axis < 0 && y.axis < 0) return x.value < y.value ? -1 : x.value > y.value ? 1 : 0;
+/// The instant's time correctly rounded to double, the filter of compare(): a value instant's
+/// value itself (infinite too), a crossing's quotient RN((b - o_a) / d_a).
+inline double rounded_time(const Line& line, const Instant& instant, exact::PathCounts& counts) {
+  if (instant.axis < 0) return instant.value;
+  const double d = line.direction[instant.axis];
+  return exact::round_quotient<double>(exact::two_sum(instant.value, -line.origin[instant.axis]), d,
+                                       1.0 / d, counts);
+}
+
+/// sign(t_x - t_y) exactly, -1, 0 or +1, given each instant's rounded_time() (a caller that
+/// compares one instant with several rounds it once). Values may be infinite; crossings are
+/// finite.
+inline int compare(const Line& line, const Instant& x, double x_time, const Instant& y,
+                   double y_time, exact::PathCounts& counts) {
+  // Rounding is monotone: different correctly rounded doubles decide; equal ones need exactness.
+  if (x_time != y_time) return x_time < y_time ? -1 : 1;
+  if (x.axis < 0 && y.axis < 0) return 0;
+  // An infinite value beyond a crossing whose time rounds to the same infinity.
   if (x.axis < 0 && std::isinf(x.value)) return x.value < 0 ? -1 : 1;
   if (y.axis < 0 && std::isinf(y.value)) return y.value < 0 ? 1 : -1;
-  // Rounding is monotone: different correctly rounded doubles decide; equal ones need exactness.
-  const auto rounded = [&](const Instant& i) {
-    if (i.axis < 0) return i.value;
-    const double d = line.direction[i.axis];
-    return exact::round_quotient<double>(exact::two_sum(i.value, -line.origin[i.axis]), d, 1.0 / d,
-                                         counts);
-  };
-  const double rx = rounded(x), ry = rounded(y);
-  if (rx != ry) return rx < ry ? -1 : 1;
   ++counts.tie_checks;
   ++counts.tie_fallbacks;
   if (x.axis < 0) return -detail::crossing_minus_value(line, y.axis, y.value, x.value);
   if (y.axis < 0) return detail::crossing_minus_value(line, x.axis, x.value, y.value);
   return detail::crossing_minus_crossing(line, x.axis, x.value, y.axis, y.value);
+}
+
+/// sign(t_x - t_y) exactly, -1, 0 or +1. Values may be infinite; crossings are finite.
+inline int compare(const Line& line, const Instant& x, const Instant& y,
+                   exact::PathCounts& counts) {
+  return compare(line, x, rounded_time(line, x, counts), y, rounded_time(line, y, counts), counts);
 }
 
 /// The instant's time correctly rounded to T (a value instant is returned as it is: it is a T).

@@ -103,16 +103,18 @@ class TreeDDA {
     if (error_ != RayError::none) return true;
     Instant start{-1, static_cast<double>(ray_.t0)}, end{-1, static_cast<double>(ray_.t1)};
     std::array<std::int64_t, 3> first{};
-    if (!clip(start, end, first, last_)) return true;
+    double start_time = 0, end_time = 0;
+    if (!clip(start, end, first, last_, start_time, end_time)) return true;
+    const T t_start = time_in_t(start, start_time);
     if constexpr (detail::reads_values<Visitor>::value) {
       static_assert(has_values_v<View>, "a visitor that reads values needs a view with values");
       const Index3 voxel{static_cast<std::int32_t>(first[0]), static_cast<std::int32_t>(first[1]),
                          static_cast<std::int32_t>(first[2])};  // inside the bounds: int32
-      if (!visitor.start(voxel, round_instant<T>(line_, start, counts_))) return false;
+      if (!visitor.start(voxel, t_start)) return false;
     }
-    t_exit_ = round_instant<T>(line_, end, counts_);
+    t_exit_ = time_in_t(end, end_time);
     int top = 0;
-    open(frames_[0], 0, view_.root(), false, start, round_instant<T>(line_, start, counts_), first);
+    open(frames_[0], 0, view_.root(), false, start, t_start, first);
     frames_[0].in_block = false;
     for (int i = 1; i <= View::depth; ++i) frames_[i].continues = false;
     while (top >= 0) {
@@ -279,14 +281,28 @@ class TreeDDA {
     return true;
   }
 
+  // An instant's time rounded to T, given its rounded_time(): that is the answer in double.
+  T time_in_t(const Instant& instant, double rounded) {
+    if constexpr (std::is_same_v<T, double>) {
+      return rounded;
+    } else {
+      return round_instant<T>(line_, instant, counts_);
+    }
+  }
+
   // Narrows [start, end] to the instants at which the exact point is in the view's bounds (or
-  // its active voxels' box), and sets the voxels there; false when there are none.
+  // its active voxels' box), and sets the voxels there and the instants' rounded_time()s;
+  // false when there are none.
   bool clip(Instant& start, Instant& end, std::array<std::int64_t, 3>& first,
-            std::array<std::int64_t, 3>& last) {
+            std::array<std::int64_t, 3>& last, double& start_time, double& end_time) {
     Index3 lo{}, hi{};
     const bool any = clip_ == Clip::active_bounds ? view_.active_bounds(lo, hi) : view_.bounds(lo, hi);
     if (!any) return false;
     bool start_closed = true, end_closed = true;
+    // Each instant's time is rounded once; compare() decides from those roundings unless two
+    // are equal.
+    start_time = rounded_time(line_, start, counts_);
+    end_time = rounded_time(line_, end, counts_);
     for (int a = 0; a < 3; ++a) {
       // Voxels lo .. hi span [lo - h, hi + 1 - h) in index space: the lower face belongs to
       // the box, the upper one does not. Both are exact doubles.
@@ -298,22 +314,26 @@ class TreeDDA {
         continue;
       }
       const Instant enter{a, moving > 0 ? lower : upper}, leave{a, moving > 0 ? upper : lower};
-      const int later = compare(line_, enter, start, counts_);
+      const double enter_time = rounded_time(line_, enter, counts_);
+      const int later = compare(line_, enter, enter_time, start, start_time, counts_);
       if (later > 0) {
         start = enter;
+        start_time = enter_time;
         start_closed = moving > 0;
       } else if (later == 0) {
         start_closed = start_closed && moving > 0;
       }
-      const int earlier = compare(line_, leave, end, counts_);
+      const double leave_time = rounded_time(line_, leave, counts_);
+      const int earlier = compare(line_, leave, leave_time, end, end_time, counts_);
       if (earlier < 0) {
         end = leave;
+        end_time = leave_time;
         end_closed = moving < 0;
       } else if (earlier == 0) {
         end_closed = end_closed && moving < 0;
       }
     }
-    const int order = compare(line_, start, end, counts_);
+    const int order = compare(line_, start, start_time, end, end_time, counts_);
     if (order > 0 || (order == 0 && !(start_closed && end_closed))) return false;
     first = voxel_at(line_, start, start_closed ? Side::at : Side::after, counts_);
     last = voxel_at(line_, end, end_closed ? Side::at : Side::before, counts_);

@@ -118,25 +118,35 @@ inline int point_minus(const WorldLine& line, const tree::Instant& instant, doub
 
 }  // namespace detail
 
-/// tree::compare for world instants: sign(t_x - t_y) exactly. Values may be infinite.
-inline int compare(const WorldLine& line, const tree::Instant& x, const tree::Instant& y,
-                   exact::PathCounts& counts) {
-  if (x.axis < 0 && y.axis < 0) return x.value < y.value ? -1 : x.value > y.value ? 1 : 0;
+/// tree::rounded_time for world instants: a value itself, a crossing's time RN(t*).
+inline double rounded_time(const WorldLine& line, const tree::Instant& instant,
+                           exact::PathCounts& counts) {
+  if (instant.axis < 0) return instant.value;
+  const WorldAxis& axis = line.axes[instant.axis];
+  return round_crossing<double>(axis, instant.value, 1.0 / axis.direction, counts);
+}
+
+/// tree::compare for world instants, given their rounded_time()s: sign(t_x - t_y) exactly.
+/// Values may be infinite.
+inline int compare(const WorldLine& line, const tree::Instant& x, double x_time,
+                   const tree::Instant& y, double y_time, exact::PathCounts& counts) {
+  // Rounding is monotone: different correctly rounded doubles decide; equal ones need exactness.
+  if (x_time != y_time) return x_time < y_time ? -1 : 1;
+  if (x.axis < 0 && y.axis < 0) return 0;
+  // An infinite value beyond a crossing whose time rounds to the same infinity.
   if (x.axis < 0 && std::isinf(x.value)) return x.value < 0 ? -1 : 1;
   if (y.axis < 0 && std::isinf(y.value)) return y.value < 0 ? 1 : -1;
-  // Rounding is monotone: different correctly rounded doubles decide; equal ones need exactness.
-  const auto rounded = [&](const tree::Instant& i) {
-    if (i.axis < 0) return i.value;
-    const WorldAxis& axis = line.axes[i.axis];
-    return round_crossing<double>(axis, i.value, 1.0 / axis.direction, counts);
-  };
-  const double rx = rounded(x), ry = rounded(y);
-  if (rx != ry) return rx < ry ? -1 : 1;
   ++counts.tie_checks;
   ++counts.tie_fallbacks;
   if (x.axis < 0) return -compare_crossing_value(line.axes[y.axis], y.value, x.value);
   if (y.axis < 0) return compare_crossing_value(line.axes[x.axis], x.value, y.value);
   return compare_crossings(line.axes[x.axis], x.value, line.axes[y.axis], y.value);
+}
+
+/// tree::compare for world instants: sign(t_x - t_y) exactly. Values may be infinite.
+inline int compare(const WorldLine& line, const tree::Instant& x, const tree::Instant& y,
+                   exact::PathCounts& counts) {
+  return compare(line, x, rounded_time(line, x, counts), y, rounded_time(line, y, counts), counts);
 }
 
 /// tree::round_instant for world instants: the same rounding as WorldCrossings::crossing, so
