@@ -122,16 +122,45 @@ class Report:
         add_target(self.targets, text, measured, met)
 
     def evaluate_targets(self):
+        """Issue 10's table, in its order, then what must not change."""
         vdb = self.step(*BASELINE, "long")
         nano_float = self.step("nanovdb-dda", "node", "float", "long")
         exact = self.step("celldda-exact", "cell", "double", "long")
         ratio = exact / vdb
-        self.target("exact, cell, double, long: <= 0.6x OpenVDB math::DDA<double> per step",
-                    f"{ratio:.2f}x ({format_ns(exact)} ns vs {format_ns(vdb)} ns)", ratio <= 0.6)
+        self.target("exact, cell, double, long: <= 0.5x OpenVDB math::DDA<double> per step",
+                    f"{ratio:.2f}x ({format_ns(exact)} ns vs {format_ns(vdb)} ns)", ratio <= 0.5)
         ratio = exact / nano_float
-        self.target("exact, cell, double, long: <= 1.5x NanoVDB DDA<float> per step",
+        self.target("exact, cell, double, long: <= 1.5x NanoVDB DDA<float> per step (stretch 1.0x)",
                     f"{ratio:.2f}x ({format_ns(exact)} ns vs {format_ns(nano_float)} ns)",
                     ratio <= 1.5)
+        fast = self.step("celldda-fast", "cell", "double", "long")
+        ratio = fast / nano_float
+        self.target("fast mode, cell, double, long: <= 1.0x NanoVDB DDA<float> per step",
+                    f"{ratio:.2f}x ({format_ns(fast)} ns vs {format_ns(nano_float)} ns)", ratio <= 1.0)
+        exact_setup = self.setup("celldda-exact", "cell", "double")
+        vdb_setup = self.setup(*BASELINE)
+        ratio = exact_setup / vdb_setup
+        self.target("exact set-up per short ray (cell, double) <= 3x OpenVDB's math::Ray + "
+                    "DDA::init (node, double)",
+                    f"{ratio:.2f}x ({format_ns(exact_setup)} ns vs {format_ns(vdb_setup)} ns a ray)",
+                    ratio <= 3.0)
+        exact_short = self.step("celldda-exact", "cell", "double", "short")
+        vdb_short = self.step(*BASELINE, "short")
+        ratio = exact_short / vdb_short
+        self.target("exact per step on short rays (cell, double, set-up included) <= 1.0x OpenVDB "
+                    "math::DDA<double>",
+                    f"{ratio:.2f}x ({format_ns(exact_short)} ns vs {format_ns(vdb_short)} ns)", ratio <= 1.0)
+        missing = {}
+        for precision in PRECISIONS:
+            rows = [self.errors.get(("celldda-fast", c, precision, "long")) for c in CONVENTIONS]
+            rows = [r for r in rows if r]
+            missing[precision] = (sum(r["missing"] for r in rows), sum(r["rays"] for r in rows))
+        (float_missing, float_rays), (double_missing, double_rays) = missing["float"], missing["double"]
+        self.target("fast mode, float, long rays (both conventions): rays with a missing cell no "
+                    "more than fast mode in double",
+                    f"float {format_percent(float_missing, float_rays)}% ({float_missing} of {float_rays}), "
+                    f"double {format_percent(double_missing, double_rays)}% ({double_missing} of {double_rays})",
+                    float_rays > 0 and percent(float_missing, float_rays) <= percent(double_missing, double_rays))
         differing = [(k, r["differs"]) for k, r in self.errors.items()
                      if k[0] == "celldda-exact" and r["differs"] > 0]
         total = sum(r["rays"] for k, r in self.errors.items() if k[0] == "celldda-exact")
@@ -139,13 +168,7 @@ class Report:
                     "(both conventions, both precisions, zero-length entries included)",
                     f"{sum(d for _, d in differing)} differing rays of {total}"
                     + ("" if not differing else " in " + ", ".join("/".join(k[1:]) for k, _ in differing)),
-                    not differing)
-        fastest = min(CELLDDA_MODES, key=lambda m: self.step(m, "cell", "double", "long"))
-        best = self.step(fastest, "cell", "double", "long")
-        ratio = best / nano_float
-        self.target("fastest celldda mode (cell, double, long): <= 1.0x NanoVDB DDA<float> per step",
-                    f"{fastest}: {ratio:.2f}x ({format_ns(best)} ns vs {format_ns(nano_float)} ns)",
-                    ratio <= 1.0)
+                    total > 0 and not differing)
         gaps = []
         for mode in CELLDDA_MODES:
             for precision in PRECISIONS:
@@ -157,13 +180,6 @@ class Report:
                     f"worst {worst[1]} {worst[2]}: cell/node = {worst[3]:.3f} ("
                     + ", ".join(f"{m.split('-')[1]} {p} {r:.3f}" for _, m, p, r in sorted(gaps, key=lambda g: (g[1], g[2])))
                     + ")", worst[0] <= 0.02)
-        exact_setup = self.setup("celldda-exact", "cell", "double")
-        vdb_setup = self.setup(*BASELINE)
-        ratio = exact_setup / vdb_setup
-        self.target("short rays: celldda exact set-up (cell, double) <= 1.5x OpenVDB's init "
-                    "(math::Ray + DDA::init, node, double)",
-                    f"{ratio:.2f}x ({format_ns(exact_setup)} ns vs {format_ns(vdb_setup)} ns a ray)",
-                    ratio <= 1.5)
 
     def main_table(self):
         lines = ["| benchmark | ns/step median | spread min–max (IQR) | vs OpenVDB | ns/ray | entries/ray "

@@ -24,10 +24,11 @@ namespace celldda {
 template <class T>
 class ExactCrossings {
  public:
-  /// A crossing: its correctly rounded time and its exact numerator, boundary - origin.
+  /// A crossing: its correctly rounded time and its exact numerator, boundary - origin. No
+  /// default values: an iterator's set-up writes every crossing it holds.
   struct Crossing {
     T time;
-    exact::TwoTerm distance{};
+    exact::TwoTerm distance;
   };
 
   explicit ExactCrossings(const Ray<T>& ray) {

@@ -58,14 +58,10 @@ class RunLengthDDA {
     set_up(2);
   }
 
-  /// The next entry; false once the list is exhausted.
-  bool next(Entry<T>& entry) {
-    if (has_pending_) {
-      entry = pending_;
-      has_pending_ = false;
-      return true;
-    }
-    if (finished_) return false;
+  /// The next entry; false once the list is exhausted. Inline: a call would keep the state in
+  /// memory between steps and cost a fifth of an exact step.
+  CELLDDA_HOT_INLINE bool next(Entry<T>& entry) {
+    if (state_ != State::stepping) return pending_or_end(entry);  // one test on the common path
     // One axis strictly first: the common step. Branches on which axis (predicted, so the
     // next step's work starts before this one's comparisons resolve) and constant indices
     // (so each axis's state can stay in registers).
@@ -75,23 +71,23 @@ class RunLengthDDA {
     if (n2 < n0 && n2 < n1) return step_alone<2>(entry, n2);
     const Time t = std::min(std::min(n0, n1), n2);
     if (t == never) {
-      entry = {coordinates(current_), enter_, t1_};
-      finished_ = true;
+      entry = {current_, enter_, t1_};
+      state_ = State::finished;
       return true;
     }
     const unsigned at_t = (axis_[0].next.time == t) | (axis_[1].next.time == t) << 1 |
                           (axis_[2].next.time == t) << 2;
-    entry = {coordinates(current_), enter_, static_cast<T>(t)};
+    entry = {current_, enter_, static_cast<T>(t)};
     enter_ = static_cast<T>(t);
     // Rounded times tie: decide which crossings are truly first, then step them together.
     const unsigned crossing = earliest(at_t);
     const unsigned plus = crossing & positive_axes_;
     if (plus != 0 && plus != crossing) {
-      std::array<std::int64_t, 3> half_stepped = current_;
+      Index3 half_stepped = current_;
       for (int a = 0; a < 3; ++a)
-        if (plus >> a & 1u) half_stepped[a] += axis_[a].index_step;
-      pending_ = {coordinates(half_stepped), enter_, enter_};
-      has_pending_ = true;
+        if (plus >> a & 1u) half_stepped[a] = stepped(half_stepped[a], axis_[a].index_step);
+      pending_ = {half_stepped, enter_, enter_};
+      state_ = State::pending;
     }
     for (int a = 0; a < 3; ++a)
       if (crossing >> a & 1u) advance(a);
@@ -125,13 +121,15 @@ class RunLengthDDA {
     Axis& axis = axis_[a];
     const bool up = last > first;
     const std::int64_t sign = static_cast<std::int64_t>(up) - static_cast<std::int64_t>(last < first);
-    current_[a] = first * edge;
+    current_[a] = static_cast<std::int32_t>(first * edge);  // a block origin: inside int32
     axis.crossings_left = (last - first) * sign;
     axis.index_step = edge * sign;
     axis.boundary_step = static_cast<double>(axis.index_step);
     positive_axes_ |= static_cast<unsigned>(up) << a;
     if (axis.crossings_left == 0) {
-      axis.next = axis.following = Crossing{never};
+      Crossing none{};  // value-initialized: a policy's Crossing may hold more than its time
+      none.time = never;
+      axis.next = axis.following = none;
       axis.following_boundary = 0;
       return;
     }
@@ -166,9 +164,17 @@ class RunLengthDDA {
     return result;
   }
 
+  // The entry left pending by a zero-length split, or false at the end of the list.
+  bool pending_or_end(Entry<T>& entry) {
+    if (state_ == State::finished) return false;
+    entry = pending_;
+    state_ = State::stepping;
+    return true;
+  }
+
   template <int a>
   CELLDDA_HOT_INLINE bool step_alone(Entry<T>& entry, Time t) {
-    entry = {coordinates(current_), enter_, static_cast<T>(t)};
+    entry = {current_, enter_, static_cast<T>(t)};
     enter_ = static_cast<T>(t);
     advance(a);
     return true;
@@ -176,7 +182,7 @@ class RunLengthDDA {
 
   CELLDDA_HOT_INLINE void advance(int a) {
     Axis& axis = axis_[a];
-    current_[a] += axis.index_step;
+    current_[a] = stepped(current_[a], axis.index_step);
     axis.next = axis.following;
     if (--axis.crossings_left > 1) {
       axis.following_boundary += axis.boundary_step;
@@ -186,21 +192,23 @@ class RunLengthDDA {
     }
   }
 
-  // Block origins stay inside int32: they lie between the two validated end voxels' blocks.
-  static Index3 coordinates(const std::array<std::int64_t, 3>& c) {
-    return {static_cast<std::int32_t>(c[0]), static_cast<std::int32_t>(c[1]),
-            static_cast<std::int32_t>(c[2])};
+  // The block origin one step on. It stays inside int32, between the two validated end
+  // voxels' blocks, though the step (up to 2^31 at level 31) may not: the sum is taken wide.
+  static std::int32_t stepped(std::int32_t origin, std::int64_t step) {
+    return static_cast<std::int32_t>(origin + step);
   }
 
   Crossings crossings_;
   std::array<Axis, 3> axis_;
-  std::array<std::int64_t, 3> current_{};
+  // Stepping on, a zero-length entry's successor pending (next() returns it first), or done.
+  enum class State : unsigned char { stepping, pending, finished };
+
+  Index3 current_;  // set by set_up_axis
   unsigned positive_axes_ = 0;
   T enter_;
   T t1_;
-  Entry<T> pending_{};
-  bool has_pending_ = false;
-  bool finished_ = false;
+  Entry<T> pending_;  // read only in State::pending, which is set with it
+  State state_ = State::stepping;
 };
 
 }  // namespace celldda

@@ -64,16 +64,20 @@ TraceResult trace(const Ray<T>& ray, Grid grid, Mode mode, std::uint64_t max_ent
   VoxelSpan span;
   result.error = validate(ray, grid.convention, span, result.path_counts);
   if (result.error != RayError::none) return result;
+  // The count is a local, not result.entries: the sink may write memory, and result's would
+  // then be stored and reloaded every step.
   const auto drive = [&](auto& dda) {
     Entry<T> entry;
+    std::uint64_t entries = 0;
     while (dda.next(entry)) {
-      if (result.entries == max_entries) {
+      if (entries == max_entries) {
         result.truncated = true;
-        return;
+        break;
       }
       sink(static_cast<const Entry<T>&>(entry));
-      ++result.entries;
+      ++entries;
     }
+    result.entries = entries;
   };
   switch (mode) {
     case Mode::exact: {

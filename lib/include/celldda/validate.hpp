@@ -34,6 +34,32 @@ enum class Ends : std::uint8_t {
             ///< clips the ray to the tree's bounds itself
 };
 
+namespace detail {
+
+// The end voxels one axis and one end at a time, with locate()'s exact fallback: what
+// validate() does when locate_ends_quickly() declines. Out of line, so that the common path
+// keeps its registers.
+CELLDDA_COLD inline RayError locate_ends_one_by_one(const std::array<double, 3>& origin,
+                                                   const std::array<double, 3>& direction,
+                                                   double t0, double t1, double h, VoxelSpan& span,
+                                                   exact::PathCounts& counts) {
+  constexpr std::int64_t lowest = std::numeric_limits<std::int32_t>::min();
+  constexpr std::int64_t highest = std::numeric_limits<std::int32_t>::max();
+  for (int a = 0; a < 3; ++a) {
+    const double o = origin[a], d = direction[a];
+    const exact::Located first = exact::locate(o, d, t0, h, counts);
+    const exact::Located last = t1 == t0 ? first : exact::locate(o, d, t1, h, counts);
+    if (!first.in_range || !last.in_range || first.index < lowest || first.index > highest ||
+        last.index < lowest || last.index > highest)
+      return RayError::index_out_of_range;
+    span.first[a] = first.index;
+    span.last[a] = last.index;
+  }
+  return RayError::none;
+}
+
+}  // namespace detail
+
 /// Checks a ray against contract section 2 and, with Ends::located, fills `span`. The checks
 /// run in a fixed order, so each invalid ray has one reason: non-finite input, zero direction,
 /// t0 > t1, then (Ends::located) an end index outside int32.
@@ -51,32 +77,23 @@ RayError validate(const Ray<T>& ray, Convention convention, VoxelSpan& span,
   if (!finite) return RayError::non_finite;
   if (!moving) return RayError::zero_direction;
   if (ray.t0 > ray.t1) return RayError::reversed_range;
-  const double h = index_offset(convention);
-  constexpr std::int64_t lowest = std::numeric_limits<std::int32_t>::min();
-  constexpr std::int64_t highest = std::numeric_limits<std::int32_t>::max();
   if (ends != Ends::located) return RayError::none;
+  const double h = index_offset(convention);
   const std::array<double, 3> origin{ray.origin[0], ray.origin[1], ray.origin[2]};
   const std::array<double, 3> direction{ray.direction[0], ray.direction[1], ray.direction[2]};
   if (exact::locate_ends_quickly(origin, direction, ray.t0, ray.t1, h, span.first, span.last)) {
     counts.locations += 6;
     return RayError::none;
   }
-  for (int a = 0; a < 3; ++a) {
-    const double o = ray.origin[a], d = ray.direction[a];
-    const exact::Located first = exact::locate(o, d, ray.t0, h, counts);
-    const exact::Located last = ray.t1 == ray.t0 ? first : exact::locate(o, d, ray.t1, h, counts);
-    if (!first.in_range || !last.in_range || first.index < lowest || first.index > highest ||
-        last.index < lowest || last.index > highest)
-      return RayError::index_out_of_range;
-    span.first[a] = first.index;
-    span.last[a] = last.index;
-  }
-  return RayError::none;
+  return detail::locate_ends_one_by_one(origin, direction, ray.t0, ray.t1, h, span, counts);
 }
 
-/// floor(v / 2^level) for any int64 v: the block coordinate of voxel v.
-constexpr std::int64_t block_of(std::int64_t v, unsigned level) {
-  return v >= 0 ? v >> level : -(((-(v + 1)) >> level) + 1);
-}
+// >> of a negative value is implementation-defined before C++20, which makes it arithmetic (a
+// floor); every compiler celldda builds with already shifts so.
+static_assert((std::int64_t{-5} >> 1) == -3, "an arithmetic right shift of signed integers");
+
+/// floor(v / 2^level) for any int64 v and level below 64: the block coordinate of voxel v.
+/// Branch-free: voxels on both sides of 0 are common, and a branch on the sign mispredicts.
+constexpr std::int64_t block_of(std::int64_t v, unsigned level) { return v >> level; }
 
 }  // namespace celldda

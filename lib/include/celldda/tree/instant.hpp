@@ -5,6 +5,7 @@
 // bounds answer first, the exact accumulator when they cannot.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -251,13 +252,17 @@ inline std::array<std::int64_t, 3> voxel_at(const Line& line, const Instant& ins
 /// level `level`, consecutive entries of one list): any axis whose block changed crossed the
 /// face between them then, all at the same instant. Moving + that face is the new block's
 /// lower one, moving - the old block's.
+/// The first changed axis is looked up, not searched for: which axis changed is the ray's
+/// business, and a branch per axis on it mispredicts (every entry of a tree walk asks this).
 inline Instant transition(const Line& line, const Index3& from, const Index3& to) {
-  for (int a = 0; a < 3; ++a) {
-    if (from[a] == to[a]) continue;
-    const std::int32_t lower_face_of = to[a] > from[a] ? to[a] : from[a];
-    return {a, static_cast<double>(lower_face_of) - line.h};
-  }
-  return {-1, std::numeric_limits<double>::quiet_NaN()};  // equal blocks: no transition
+  constexpr std::array<int, 8> first_axis_of{-1, 0, 1, 0, 2, 0, 1, 0};
+  const unsigned changed = static_cast<unsigned>(from[0] != to[0]) |
+                           static_cast<unsigned>(from[1] != to[1]) << 1 |
+                           static_cast<unsigned>(from[2] != to[2]) << 2;
+  const int a = first_axis_of[changed];
+  if (a < 0) return {-1, std::numeric_limits<double>::quiet_NaN()};  // equal blocks: none
+  const std::int32_t lower_face_of = std::max(to[a], from[a]);
+  return {a, static_cast<double>(lower_face_of) - line.h};
 }
 
 }  // namespace celldda::tree

@@ -198,7 +198,7 @@ class TreeDDA {
     unsigned block_level = 0;
     Entry<T> upcoming{};
     bool has_upcoming = false;
-    Instant boundary{};    // where the upcoming entry starts, exactly
+    Instant boundary{};    // where the upcoming entry starts, exactly (blocks only: see pull)
     // The exact voxel at the range's start (the clip's, or the parent entry's): the first
     // entry's first voxel. At an open start of the clip the voxel at the instant lies outside
     // the range, though maybe inside the entry's block.
@@ -257,15 +257,20 @@ class TreeDDA {
     open(frame, k, node, all_active, start, entry.t_enter, first);
   }
 
+  // Two indices lie in one block of edge 2^level when their two's complement bits agree from
+  // bit `level` up (block_of is an arithmetic shift): one test for the three axes, no branch
+  // per axis (pull() asks this of every entry).
   template <class Index>
   static bool inside(const std::array<Index, 3>& voxel, const Index3& origin, unsigned level) {
+    std::uint64_t differing = 0;
     for (int a = 0; a < 3; ++a)
-      if (block_of(voxel[a], level) != block_of(origin[a], level)) return false;
-    return true;
+      differing |= static_cast<std::uint64_t>(std::int64_t{voxel[a]} ^ std::int64_t{origin[a]});
+    return (differing >> level) == 0;
   }
 
-  // The frame's next entry and the exact instant it starts; false at the end of the clipped
-  // ray or of the frame's block (then the frame continues).
+  // The frame's next entry and the exact instant it starts (for a frame of voxels, only for its
+  // first entry); false at the end of the clipped ray or of the frame's block (then the frame
+  // continues).
   bool pull(Frame& frame, Entry<T>& entry, Instant& start) {
     if (!frame.has_upcoming) return false;
     if (frame.in_block && !inside(frame.upcoming.ijk, frame.block_origin, frame.block_level)) {
@@ -277,7 +282,9 @@ class TreeDDA {
     frame.pulled_first = frame.upcoming_is_first;
     frame.upcoming_is_first = false;
     frame.has_upcoming = frame.dda->next(frame.upcoming);
-    if (frame.has_upcoming) frame.boundary = transition(line_, entry.ijk, frame.upcoming.ijk);
+    // Only a descent reads where an entry starts, and voxels are never descended into.
+    if (frame.has_upcoming && frame.k != View::depth)
+      frame.boundary = transition(line_, entry.ijk, frame.upcoming.ijk);
     return true;
   }
 

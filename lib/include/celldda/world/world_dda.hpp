@@ -103,14 +103,16 @@ TraceResult trace_world(const Ray<T>& ray, const AxisMap& map, Grid grid,
   if (result.error != RayError::none) return result;
   WorldDDA<T> dda(ray, grid, span, WorldCrossings<T>(ray, map));
   Entry<T> entry;
+  std::uint64_t entries = 0;  // a local, as in trace(): kept in a register whatever the sink does
   while (dda.next(entry)) {
-    if (result.entries == max_entries) {
+    if (entries == max_entries) {
       result.truncated = true;
       break;
     }
     sink(static_cast<const Entry<T>&>(entry));
-    ++result.entries;
+    ++entries;
   }
+  result.entries = entries;
   result.path_counts += dda.crossings().path_counts();
   return result;
 }
