@@ -106,18 +106,18 @@ inline bool locate_ends_quickly_portable(const std::array<double, 3>& o,
 }
 
 #if defined(__AVX2__) && defined(__FMA__)
-// The same tests on the three axes at once, one end per vector; the fourth lane holds the
-// point 1/4, which passes in both conventions. Separate multiply and add intrinsics keep the
-// slack's two roundings, whatever the build's contraction flags.
+// The same tests on the three axes at once, one end per vector; the fourth lane repeats axis
+// z, so it passes or fails with it. (Not a zero lane: inlined, g++ 12 may build one with the
+// register form of vmovq, which valgrind 3.19, Debian 12's, whose callgrind counts
+// scripts/bench's instructions, cannot decode; and a masked load would wait for the caller's
+// stores of o and d instead of taking them forwarded.) Separate multiply and add intrinsics
+// keep the slack's two roundings, whatever the build's contraction flags.
 inline bool locate_ends_quickly_avx2(const std::array<double, 3>& o, const std::array<double, 3>& d,
                                      double t0, double t1, double h,
                                      std::array<std::int64_t, 3>& first,
                                      std::array<std::int64_t, 3>& last) {
-  const __m256d origin = _mm256_setr_pd(o[0], o[1], o[2], 0.25);
-  // A masked load, not _mm256_setr_pd(d[0], d[1], d[2], 0): for that, inlined, g++ 12 may
-  // zero the lane with the register form of vmovq, which valgrind 3.19 (Debian 12's, whose
-  // callgrind counts scripts/bench's instructions) cannot decode.
-  const __m256d direction = _mm256_maskload_pd(d.data(), _mm256_setr_epi64x(-1, -1, -1, 0));
+  const __m256d origin = _mm256_setr_pd(o[0], o[1], o[2], o[2]);
+  const __m256d direction = _mm256_setr_pd(d[0], d[1], d[2], d[2]);
   const __m256d offset = _mm256_set1_pd(h);
   const __m256d magnitude_bits = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffff));
   const auto voxel_at = [&](double t, __m256d& proven) {
