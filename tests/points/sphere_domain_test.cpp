@@ -56,6 +56,45 @@ TEST(SphereDomain, EachBadInputIsRejectedWithItsReason) {
   EXPECT_EQ(error_of(r, unit), SphereError::outside_domain);
 }
 
+// A walk checks its ray once and each ball with detail::check_ball: for a ray the domain
+// accepts, that must give check_sphere_query's answer, reason for reason.
+TEST(SphereDomain, TheBallCheckOfAWalkGivesTheFullCheckOnAnAcceptedRay) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  Sphere with_bad_tail = unit;
+  with_bad_tail.center_tail[1][0] = 0x1p-113;  // below the 2^-112 grid
+  Sphere with_large_tail = unit;
+  with_large_tail.center_tail[0][0] = 0x1p-40;  // above 2^-52 |centre|
+  Sphere with_good_tail = unit;
+  with_good_tail.center_tail[0][0] = 0x1p-60;
+  const Sphere balls[] = {unit,
+                          {{5, inf, 0}, 1},
+                          {{nan, 0, 0}, -1},
+                          {{5, 0, 0}, nan},
+                          {{5, 0, 0}, -0x1p-10},
+                          {{0x1p61, 0, 0}, -1},
+                          {{5, 0, 0}, 0x1p61},
+                          {{5, std::nextafter(0x1p-60, 0.0), 0}, 1},
+                          {{0, 0, 0}, 0},
+                          with_bad_tail,
+                          with_large_tail,
+                          with_good_tail};
+  const Ray<double> accepted[] = {plain, {{-0x1p60, 3, 0x1p-60}, {1, -0x1p-60, 0}, -0x1p60, 0x1p60}};
+  for (const Ray<double>& ray : accepted) {
+    ASSERT_EQ(check_sphere_query(ray, Sphere{}), SphereError::none);
+    for (const Sphere& ball : balls) {
+      EXPECT_EQ(detail::check_ball(ball), check_sphere_query(ray, ball))
+          << "centre " << ball.center[0] << " " << ball.center[1] << " " << ball.center[2]
+          << " radius " << ball.radius;
+      const SphereEntry full = sphere_entry(ray, ball);
+      const SphereEntry walked = detail::sphere_entry_of_valid_ray(ray, ball, nullptr);
+      EXPECT_EQ(full.error, walked.error);
+      EXPECT_EQ(full.hit, walked.hit);
+      EXPECT_EQ(full.t, walked.t);
+    }
+  }
+}
+
 TEST(SphereDomain, EachReasonHasItsOwnWords) {
   std::set<std::string> names;
   for (SphereError e : {SphereError::none, SphereError::non_finite, SphereError::zero_direction,

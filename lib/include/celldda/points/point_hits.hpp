@@ -123,7 +123,7 @@ PointQueryStatus walk(const PointScene<ReachView, Buckets>& scene, const Ray<dou
   Index3 previous{};
   const auto test_ball = [&](std::uint64_t id, const Sphere& ball) {
     ++status.points_tested;
-    const SphereEntry entry = sphere_entry(ray, ball, counts);
+    const SphereEntry entry = sphere_entry_of_valid_ray(ray, ball, counts);  // ray checked above
     if (entry.error != SphereError::none) {
       status.point_error = entry.error;
       return false;

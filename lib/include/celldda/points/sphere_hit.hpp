@@ -139,6 +139,42 @@ struct SphereEntry {
   double t = 0;               ///< when hit: RN(t_in), t_in the smallest t in [t0, t1] in the ball
 };
 
+namespace detail {
+
+inline bool in_domain(double x) {
+  const double m = std::fabs(x);
+  return m == 0 || (m >= domain_min && m <= domain_max);
+}
+
+// center_tail when a tail component is not a multiple of 2^-112 or above 2^-52 |center|.
+inline SphereError center_tail_error(const Sphere& sphere) {
+  if (!has_center_tail(sphere)) return SphereError::none;
+  for (int axis = 0; axis < 3; ++axis)
+    for (double x : sphere.center_tail[axis]) {
+      // |x| <= 2^-52 |center| <= 2^8 keeps x * 2^112 finite and exact (a power of two).
+      if (!std::isfinite(x) || !(std::fabs(x) <= 0x1p-52 * std::fabs(sphere.center[axis])))
+        return SphereError::center_tail;
+      const double scaled = x * 0x1p112;
+      if (std::trunc(scaled) != scaled) return SphereError::center_tail;
+    }
+  return SphereError::none;
+}
+
+// check_sphere_query's answer for this ball and a ray it accepts (with any ball): the ball's
+// own reasons, in the same order. A walk checks its ray once and then each ball with this.
+inline SphereError check_ball(const Sphere& sphere) {
+  for (double x : sphere.center)
+    if (!std::isfinite(x)) return SphereError::non_finite;
+  if (!std::isfinite(sphere.radius)) return SphereError::non_finite;
+  if (sphere.radius < 0) return SphereError::negative_radius;
+  for (double x : sphere.center)
+    if (!in_domain(x)) return SphereError::outside_domain;
+  if (!in_domain(sphere.radius)) return SphereError::outside_domain;
+  return center_tail_error(sphere);
+}
+
+}  // namespace detail
+
 /// The first reason the query is outside the domain above, or none.
 inline SphereError check_sphere_query(const Ray<double>& ray, const Sphere& sphere) {
   const std::array<double, 9> coordinates{ray.origin[0],    ray.origin[1],    ray.origin[2],
@@ -152,24 +188,11 @@ inline SphereError check_sphere_query(const Ray<double>& ray, const Sphere& sphe
     return SphereError::zero_direction;
   if (ray.t0 > ray.t1) return SphereError::reversed_range;
   if (sphere.radius < 0) return SphereError::negative_radius;
-  const auto in_domain = [](double x) {
-    const double m = std::fabs(x);
-    return m == 0 || (m >= domain_min && m <= domain_max);
-  };
   for (double x : coordinates)
-    if (!in_domain(x)) return SphereError::outside_domain;
-  if (!in_domain(ray.t0) || !in_domain(ray.t1) || !in_domain(sphere.radius))
+    if (!detail::in_domain(x)) return SphereError::outside_domain;
+  if (!detail::in_domain(ray.t0) || !detail::in_domain(ray.t1) || !detail::in_domain(sphere.radius))
     return SphereError::outside_domain;
-  if (!has_center_tail(sphere)) return SphereError::none;
-  for (int axis = 0; axis < 3; ++axis)
-    for (double x : sphere.center_tail[axis]) {
-      // |x| <= 2^-52 |center| <= 2^8 keeps x * 2^112 finite and exact (a power of two).
-      if (!std::isfinite(x) || !(std::fabs(x) <= 0x1p-52 * std::fabs(sphere.center[axis])))
-        return SphereError::center_tail;
-      const double scaled = x * 0x1p112;
-      if (std::trunc(scaled) != scaled) return SphereError::center_tail;
-    }
-  return SphereError::none;
+  return detail::center_tail_error(sphere);
 }
 
 /// A radius whose ball about the double `center` holds the sphere's ball: the radius plus every
@@ -188,8 +211,11 @@ namespace detail {
 
 /// One ray and one ball: the inputs of every polynomial below.
 struct Query {
+  Query(const Ray<double>& r, const Sphere& s) : ray(r), sphere(s), has_tail(has_center_tail(s)) {}
+
   const Ray<double>& ray;
   const Sphere& sphere;
+  bool has_tail;  ///< has_center_tail(sphere), asked once rather than by every polynomial
 };
 
 // The polynomials, on the number type N (FilteredValue or Expansion), in the inputs' own
@@ -198,6 +224,7 @@ struct Query {
 template <class N>
 N center_of(const Query& q, int axis) {  // c on one axis, exactly
   N c(q.sphere.center[axis]);
+  if (!q.has_tail) return c;
   for (double x : q.sphere.center_tail[axis])
     if (x != 0) c = c + N(x);
   return c;
@@ -434,16 +461,12 @@ CELLDDA_COLD inline int compare_roots(const Query& qa, const Query& qb, SphereCo
   }, counts);
 }
 
-}  // namespace detail
-
-/// Whether the closed ball meets the ray's points for t in [t0, t1] (tangent rays meet it),
-/// and if so where it enters: t0 when the ray starts inside, else RN(r1) (correctly rounded,
-/// ties to even). The decisions are exact; `counts` (optional) records their paths. A ball
-/// whose bounding box the segment surely misses (box_reject.hpp) is refused first, in double.
-inline SphereEntry sphere_entry(const Ray<double>& ray, const Sphere& sphere,
-                                SphereCounts* counts = nullptr) {
+// sphere_entry for a ray that check_sphere_query accepts (with any ball): only the ball is
+// checked, so that a walk checks its ray once, not at every ball.
+inline SphereEntry sphere_entry_of_valid_ray(const Ray<double>& ray, const Sphere& sphere,
+                                             SphereCounts* counts) {
   SphereEntry entry;
-  entry.error = check_sphere_query(ray, sphere);
+  entry.error = check_ball(sphere);
   if (entry.error != SphereError::none) return entry;
   if (box_surely_missed(ray, sphere.center, enclosing_radius(sphere))) {  // most balls a walk tests
     if (counts) ++counts->box_rejections;
@@ -466,6 +489,20 @@ inline SphereEntry sphere_entry(const Ray<double>& ray, const Sphere& sphere,
   entry.hit = true;
   entry.t = detail::round_entry(q, counts);
   return entry;
+}
+
+}  // namespace detail
+
+/// Whether the closed ball meets the ray's points for t in [t0, t1] (tangent rays meet it),
+/// and if so where it enters: t0 when the ray starts inside, else RN(r1) (correctly rounded,
+/// ties to even). The decisions are exact; `counts` (optional) records their paths. A ball
+/// whose bounding box the segment surely misses (box_reject.hpp) is refused first, in double.
+inline SphereEntry sphere_entry(const Ray<double>& ray, const Sphere& sphere,
+                                SphereCounts* counts = nullptr) {
+  SphereEntry entry;
+  entry.error = check_sphere_query(ray, sphere);
+  if (entry.error != SphereError::none) return entry;
+  return detail::sphere_entry_of_valid_ray(ray, sphere, counts);
 }
 
 /// The exact sign of t_in(a) - t_in(b) for two balls that the same ray hits (`ea`, `eb` are
