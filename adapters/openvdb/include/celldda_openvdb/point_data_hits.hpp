@@ -14,8 +14,8 @@
 //   - the reach view is every voxel holding points, dilated by the largest reach, as a
 //     MaskTree.
 // Queries run on scene() with celldda/points/point_hits.hpp's first_hit, any_hit and
-// for_each_hit. They only read the grid; each holds its own unregistered ValueAccessor and
-// leaf cache (Cursor), so any number of threads may query at once.
+// for_each_hit. They only read the grid; each holds its own cache of leaves and their
+// handles (Cursor, neighbour_leaves.hpp), so any number of threads may query at once.
 #pragma once
 
 #include <algorithm>
@@ -35,6 +35,7 @@
 #include "celldda/points/grown_cells.hpp"
 #include "celldda/points/point_hits.hpp"
 #include "celldda/points/sphere_hit.hpp"
+#include "celldda_openvdb/neighbour_leaves.hpp"
 #include "celldda_openvdb/point_set.hpp"
 #include "celldda_openvdb/tree_view.hpp"
 #include "celldda_openvdb/world.hpp"
@@ -80,29 +81,25 @@ class PointDataSpheres : public PointSetBase<PointDataSpheres> {
   /// The number of points (ids run from 0 to this).
   std::uint64_t point_count() const { return point_count_; }
 
-  /// One query's view of the buckets (point_hits.hpp): an unregistered ValueAccessor and the
-  /// last leaf's bound handles, so that the cells of a step, mostly in one leaf, cost one
-  /// descent of the tree and no search.
+  /// One query's view of the buckets (point_hits.hpp): the leaves around the cells of the
+  /// last steps with their bound handles, each found once (neighbour_leaves.hpp), so that a
+  /// step's slab of cells costs no search where it stays within leaves already seen.
   class Cursor {
    public:
-    explicit Cursor(const PointDataSpheres& spheres) : spheres_(spheres), accessor_(spheres.tree_) {}
+    explicit Cursor(const PointDataSpheres& spheres) : spheres_(spheres), leaves_(spheres.tree_) {}
     /// Each point of voxel `cell` as (its id, its ball); false when f stopped.
     template <class F>
     bool for_each_point(const Index3& cell, F&& f) {
-      const Leaf* leaf = accessor_.probeConstLeaf(::openvdb::Coord(cell[0], cell[1], cell[2]));
-      if (leaf == nullptr) return true;
-      if (leaf != last_leaf_) {
-        last_leaf_ = leaf;
-        last_ = &spheres_.bound_leaf(leaf);
-      }
-      return spheres_.for_each_point_of(*leaf, *last_, cell, f);
+      const BoundLeaf* bound = leaves_.at(::openvdb::Coord(cell[0], cell[1], cell[2]), [&](const Leaf* leaf) {
+        return leaf == nullptr ? nullptr : &spheres_.bound_leaf(leaf);
+      });
+      if (bound == nullptr) return true;
+      return spheres_.for_each_point_of(*bound->leaf, *bound, cell, f);
     }
 
    private:
     const PointDataSpheres& spheres_;
-    ::openvdb::tree::ValueAccessor<const Tree, /*IsSafe=*/false> accessor_;
-    const Leaf* last_leaf_ = nullptr;
-    const BoundLeaf* last_ = nullptr;
+    NeighbourLeaves<Tree, const BoundLeaf*> leaves_;
   };
   Cursor cursor() const { return Cursor(*this); }
 
