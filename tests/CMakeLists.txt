@@ -5,6 +5,7 @@ include(GoogleTest)
 # celldda_test_<file>, so that a change to one header rebuilds only the files that include it
 # and one test can be built and run alone (scripts/mutants builds a mutant's known killer first).
 set(celldda_unit_test_files
+  bounded_double_test.cpp
   contract_examples_test.cpp
   end_location_test.cpp
   enum_names_test.cpp

@@ -3,6 +3,7 @@
 // on seeded random queries that the CORE reference also checks.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -63,8 +64,10 @@ TEST(SphereFilterShare, TheFilterDecidesAlmostEveryRandomQuery) {
       entries.push_back(e);
     }
   }
-  std::printf("sign tests %llu, fallbacks %llu; roundings %llu, searches %llu\n",
+  std::printf("sign tests %llu, decided in plain double %llu, fallbacks %llu; roundings %llu, "
+              "searches %llu\n",
               static_cast<unsigned long long>(counts.sign_tests),
+              static_cast<unsigned long long>(counts.sign_plain),
               static_cast<unsigned long long>(counts.sign_fallbacks),
               static_cast<unsigned long long>(counts.roundings),
               static_cast<unsigned long long>(counts.rounding_searches));
@@ -74,6 +77,10 @@ TEST(SphereFilterShare, TheFilterDecidesAlmostEveryRandomQuery) {
   // and no entry within it of a midpoint: the shares below allow a thousandth.
   EXPECT_LE(counts.sign_fallbacks * 1000, counts.sign_tests);
   EXPECT_LE(counts.rounding_searches * 1000, counts.roundings);
+  // Plain double decides most signs away from an entry (at t0, t1, and D); the signs beside
+  // an entry start in double-double, so that stage ran too.
+  EXPECT_GE(counts.sign_plain * 2, counts.sign_tests);
+  EXPECT_LT(counts.sign_plain + counts.sign_fallbacks, counts.sign_tests);
 
   // Orders on one ray: a second ball about a point of the ray, so that the ray hits it too;
   // its entry and the first one differ after rounding except by a rare chance.
@@ -101,6 +108,48 @@ TEST(SphereFilterShare, TheFilterDecidesAlmostEveryRandomQuery) {
   }
   EXPECT_GT(compared, queries / 10);
   EXPECT_LE(order_counts.order_algebraic * 1000, order_counts.orders);
+}
+
+// The plain double filter (exact/bounded_double.hpp) against exact expansions, on f and g at
+// t0, t1, the entry and the midpoints beside it, and on D: wherever it decides, its sign is
+// the exact one. Near the entry it must mostly decline (f is near zero there).
+TEST(SphereFilterShare, PlainDoubleSignsAreExactWhereTheyDecide) {
+  constexpr std::uint64_t plain_seed = 20261221;
+  std::printf("seed %llu\n", static_cast<unsigned long long>(plain_seed));
+  std::mt19937_64 random(plain_seed);
+  int decided = 0, declined = 0;
+  const auto check = [&](const char* what, int i, double x, double h, int plain, int truth) {
+    if (plain == exact::BoundedDouble::undecided) {
+      ++declined;
+      return;
+    }
+    ++decided;
+    EXPECT_EQ(plain, truth) << what << " of query " << i << std::hexfloat << " at " << x << " + "
+                            << h;
+  };
+  for (int i = 0; i < queries / 4; ++i) {
+    const RandomQuery r = random_query(random);
+    const detail::Query q{r.ray, r.sphere};
+    const SphereEntry e = sphere_entry(r.ray, r.sphere);
+    std::vector<std::array<double, 2>> times{{r.ray.t0, 0}, {r.ray.t1, 0}};
+    if (e.hit) {
+      const double down = std::nextafter(e.t, -1.0), up = std::nextafter(e.t, 3.0);
+      times.push_back({e.t, 0});
+      times.push_back({e.t, (down - e.t) / 2});
+      times.push_back({e.t, (up - e.t) / 2});
+    }
+    for (const auto& [x, h] : times) {
+      check("f", i, x, h, detail::excess(q, exact::BoundedDouble(x, h)).sign(),
+            detail::excess(q, exact::Expansion(x, h)).sign());
+      check("g", i, x, h, detail::slope(q, exact::BoundedDouble(x, h)).sign(),
+            detail::slope(q, exact::Expansion(x, h)).sign());
+    }
+    check("D", i, 0, 0, detail::discriminant<exact::BoundedDouble>(q).sign(),
+          detail::discriminant<exact::Expansion>(q).sign());
+  }
+  std::printf("plain double decided %d signs, declined %d\n", decided, declined);
+  EXPECT_GT(decided, queries);   // most of the five to eleven signs a query
+  EXPECT_GT(declined, queries / 10);  // f beside an entry
 }
 
 TEST(SphereFilterShare, TangentRaysAndMidpointEntriesReachTheFallback) {

@@ -18,15 +18,17 @@
 // is monotone); equal rounded entries are ordered exactly: sign(r1_a - r1_b) =
 // sign(B_a - B_b + sqrt D_b - sqrt D_a), decided by squaring twice (degree 8 in the inputs).
 //
-// Each sign is evaluated first in double-double with a running error bound
-// (exact/filtered_value.hpp) and, only when that cannot decide, on exact expansions
-// (exact/expansion.hpp); SphereCounts records how often each path ran.
+// Each sign is evaluated first in plain double with a running error bound
+// (exact/bounded_double.hpp; skipped for f and g beside an entry, which are near zero by
+// construction), then in double-double with one (exact/filtered_value.hpp) and, only when
+// that cannot decide, on exact expansions (exact/expansion.hpp); SphereCounts records how
+// often each path ran.
 //
 // Invariant (the input domain, checked by check_sphere_query): every coordinate of o, d and c,
 // the radius, t0 and t1 is zero or of magnitude in [2^-60, 2^60]. Then each is a multiple of
 // 2^-112 (the ulp at 2^-60), and the quantities tested are polynomials of degree at most 8
 // whose terms are multiples of at least 2^-1032 and below 2^500, so no product loses bits and
-// nothing overflows (the conditions of both arithmetics):
+// nothing overflows (the conditions of the three arithmetics):
 //  - f and g at t0, t1 (multiples of 2^-112): f's terms multiples of 2^-448;
 //  - f and g at a candidate entry x or a midpoint beside it. A nonzero root has |r1| >= 2^-350
 //    (below): candidates are kept to |x| >= 2^-350, whose half-gaps are at least 2^-404, so
@@ -49,6 +51,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "celldda/exact/bounded_double.hpp"
 #include "celldda/exact/expansion.hpp"
 #include "celldda/exact/filtered_value.hpp"
 #include "celldda/exact/ieee.hpp"
@@ -112,6 +115,7 @@ inline constexpr double domain_max = 0x1p60;
 /// that the exact fallback runs.
 struct SphereCounts {
   std::uint64_t sign_tests = 0;         ///< signs of f, g, D or the order's terms
+  std::uint64_t sign_plain = 0;         ///< ... of which plain double decided
   std::uint64_t sign_fallbacks = 0;     ///< ... of which the filter left to exact expansions
   std::uint64_t roundings = 0;          ///< entry times r1 rounded
   std::uint64_t rounding_searches = 0;  ///< ... of which the estimate's neighbourhood missed (bisection)
@@ -121,6 +125,7 @@ struct SphereCounts {
 
   SphereCounts& operator+=(const SphereCounts& o) {
     sign_tests += o.sign_tests;
+    sign_plain += o.sign_plain;
     sign_fallbacks += o.sign_fallbacks;
     roundings += o.roundings;
     rounding_searches += o.rounding_searches;
@@ -280,32 +285,47 @@ CELLDDA_COLD int exact_fallback_sign(const Expression& expression, SphereCounts*
   return expression(exact::Expansion{}).sign();
 }
 
+/// Where a sign's evaluation starts: in plain double, or, for a value near zero by construction
+/// (f and g beside an entry), where plain double would not decide, in double-double.
+enum class FirstFilter : std::uint8_t { plain_double, double_double };
+
 /// The exact sign of expression(N{}) (a generic lambda building one polynomial in N): the
-/// filter first, exact expansions when it cannot decide.
+/// filters first (plain double unless `first` says otherwise, then double-double), exact
+/// expansions when they cannot decide.
 template <class Expression>
-int exact_sign(const Expression& expression, SphereCounts* counts) {
+int exact_sign(const Expression& expression, SphereCounts* counts,
+               FirstFilter first = FirstFilter::plain_double) {
   if (counts) ++counts->sign_tests;
+  if (first == FirstFilter::plain_double) {
+    const int quick = expression(exact::BoundedDouble{}).sign();
+    if (quick != exact::BoundedDouble::undecided) {
+      if (counts) ++counts->sign_plain;
+      return quick;
+    }
+  }
   const int filtered = expression(exact::FilteredValue{}).sign();
   if (filtered != exact::FilteredValue::undecided) return filtered;
   return exact_fallback_sign(expression, counts);
 }
 
-inline int excess_sign(const Query& q, double x, double h, SphereCounts* counts) {
+inline int excess_sign(const Query& q, double x, double h, SphereCounts* counts,
+                       FirstFilter first = FirstFilter::plain_double) {
   return exact_sign([&](auto zero) { using N = decltype(zero); return excess(q, N(x, h)); },
-                    counts);
+                    counts, first);
 }
 
-inline int slope_sign(const Query& q, double x, double h, SphereCounts* counts) {
+inline int slope_sign(const Query& q, double x, double h, SphereCounts* counts,
+                      FirstFilter first = FirstFilter::plain_double) {
   return exact_sign([&](auto zero) { using N = decltype(zero); return slope(q, N(x, h)); },
-                    counts);
+                    counts, first);
 }
 
 /// sign(x + h - r1) by (*), given D >= 0. f > 0 with g == 0 would put the vertex outside the
 /// ball, which D >= 0 excludes.
 inline int side_of_entry(const Query& q, double x, double h, SphereCounts* counts) {
-  const int f = excess_sign(q, x, h, counts);
+  const int f = excess_sign(q, x, h, counts, FirstFilter::double_double);
   if (f < 0) return 1;
-  const int g = slope_sign(q, x, h, counts);
+  const int g = slope_sign(q, x, h, counts, FirstFilter::double_double);
   if (f > 0) return g > 0 ? 1 : -1;
   return g > 0 ? 1 : 0;
 }
