@@ -83,7 +83,8 @@ TEST(BoundedDouble, EachOperationBoundsItsOwnRounding) {
     const TwoTerm exact = product ? two_product(a, b) : two_sum(a, b);  // a op b = hi + lo
     const BoundedDouble rounded = product ? BoundedDouble(a) * BoundedDouble(b)
                                           : BoundedDouble(a) + BoundedDouble(b);
-    const int s = (rounded - BoundedDouble(exact.hi) - BoundedDouble(exact.lo) + BoundedDouble(delta)).sign();
+    const BoundedDouble residue = rounded - BoundedDouble(exact.hi) - BoundedDouble(exact.lo);
+    const int s = (residue + BoundedDouble(delta)).sign();
     ASSERT_TRUE(s == sign_of(delta) || s == BoundedDouble::undecided)
         << std::hexfloat << (product ? "product " : "sum ") << a << " " << b << " delta " << delta;
     decided_nonzero += s == sign_of(delta) && delta != 0;
@@ -111,7 +112,8 @@ TEST(BoundedDouble, AProductCarriesEachOperandsError) {
     const double c = unit(random) * 0x1p30;
     const double delta = i % 3 == 0 ? 0.0 : std::ldexp(i % 2 ? 1.0 : -1.0, delta_exponent(random));
     const BoundedDouble product = i % 2 == 0 ? BoundedDouble(c) * b : b * BoundedDouble(c);
-    const int s = (product - BoundedDouble(c) - BoundedDouble(c * 0x1p-50) + BoundedDouble(delta)).sign();
+    const BoundedDouble residue = product - BoundedDouble(c) - BoundedDouble(c * 0x1p-50);
+    const int s = (residue + BoundedDouble(delta)).sign();
     ASSERT_TRUE(s == sign_of(delta) || s == BoundedDouble::undecided)
         << std::hexfloat << "c " << c << " delta " << delta << (i % 2 == 0 ? " c b" : " b c");
     decided_nonzero += s == sign_of(delta) && delta != 0;

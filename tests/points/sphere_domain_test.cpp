@@ -79,7 +79,8 @@ TEST(SphereDomain, TheBallCheckOfAWalkGivesTheFullCheckOnAnAcceptedRay) {
                           with_bad_tail,
                           with_large_tail,
                           with_good_tail};
-  const Ray<double> accepted[] = {plain, {{-0x1p60, 3, 0x1p-60}, {1, -0x1p-60, 0}, -0x1p60, 0x1p60}};
+  const Ray<double> accepted[] = {plain,
+                                  {{-0x1p60, 3, 0x1p-60}, {1, -0x1p-60, 0}, -0x1p60, 0x1p60}};
   for (const Ray<double>& ray : accepted) {
     ASSERT_EQ(check_sphere_query(ray, Sphere{}), SphereError::none);
     for (const Sphere& ball : balls) {

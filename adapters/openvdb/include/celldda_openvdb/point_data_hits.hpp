@@ -90,7 +90,8 @@ class PointDataSpheres : public PointSetBase<PointDataSpheres> {
     /// Each point of voxel `cell` as (its id, its ball); false when f stopped.
     template <class F>
     bool for_each_point(const Index3& cell, F&& f) {
-      const BoundLeaf* bound = leaves_.at(::openvdb::Coord(cell[0], cell[1], cell[2]), [&](const Leaf* leaf) {
+      const ::openvdb::Coord ijk(cell[0], cell[1], cell[2]);
+      const BoundLeaf* bound = leaves_.at(ijk, [&](const Leaf* leaf) {
         return leaf == nullptr ? nullptr : &spheres_.bound_leaf(leaf);
       });
       if (bound == nullptr) return true;

@@ -13,7 +13,8 @@
 // |fl(s) - s| <= u |fl(s)|, u = 2^-53, in the sphere predicates' input domain (each value is a
 // multiple of its quantum, so a result below the normal range is exact). Then
 //   fl(a + b):  |x_a + x_b - fl(v_a + v_b)| <= err_a + err_b + u |fl(v_a + v_b)|;
-//   fl(a b):    |x_a x_b - v_a v_b| <= |v_a| err_b + |v_b| err_a + err_a err_b, plus u |fl(v_a v_b)|.
+//   fl(a b):    |x_a x_b - v_a v_b| <= |v_a| err_b + |v_b| err_a + err_a err_b,
+//               plus u |fl(v_a v_b)|.
 // The error terms are computed in double, each formula at most 7 rounded operations on
 // nonnegative numbers; filtered_value.hpp's widen() argument (which allows 16) makes the
 // computed bound at least the exact one.

@@ -116,7 +116,7 @@ inline constexpr double domain_max = 0x1p60;
 struct SphereCounts {
   std::uint64_t sign_tests = 0;         ///< signs of f, g, D or the order's terms
   std::uint64_t sign_plain = 0;         ///< ... of which plain double decided
-  std::uint64_t sign_fallbacks = 0;     ///< ... of which the filter left to exact expansions
+  std::uint64_t sign_fallbacks = 0;     ///< ... of which the filters left to exact expansions
   std::uint64_t roundings = 0;          ///< entry times r1 rounded
   std::uint64_t rounding_searches = 0;  ///< ... of which the estimate's neighbourhood missed (bisection)
   std::uint64_t orders = 0;             ///< entry times compared
@@ -223,8 +223,8 @@ struct Query {
   bool has_tail;  ///< has_center_tail(sphere), asked once rather than by every polynomial
 };
 
-// The polynomials, on the number type N (FilteredValue or Expansion), in the inputs' own
-// doubles; t is x + h (h = 0 for a double, half a gap for a midpoint).
+// The polynomials, on the number type N (BoundedDouble, FilteredValue or Expansion), in the
+// inputs' own doubles; t is x + h (h = 0 for a double, half a gap for a midpoint).
 
 template <class N>
 N center_of(const Query& q, int axis) {  // c on one axis, exactly
