@@ -1,10 +1,7 @@
 // The sphere predicates' first filter (exact/bounded_double.hpp) against exact expansions
-// (exact/expansion.hpp): a sign it decides is the exact sign. As in filtered_value_test.cpp,
-// the expressions are identities that vanish in exact arithmetic, (a + b)(c + d)(e + a) - S e -
-// S a with S = ac + ad + bc + bd, plus a small double delta: their exact value is delta, while
-// plain double's roundings leave residues of the size of its error bound. A bound that misses
-// any rounding decides a residue's sign; a sound one says undecided or delta's sign. Inputs are
-// multiples of 2^-50 below 2^30, as the filter's conditions ask (its header).
+// (exact/expansion.hpp): a sign it decides is the exact sign. On the vanishing identity of
+// support/vanishing_identity.hpp (shared with filtered_value_test.cpp), on each operation's own
+// rounding, and on an operand's error carried through a product.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -17,6 +14,7 @@
 #include "celldda/exact/bounded_double.hpp"
 #include "celldda/exact/error_free.hpp"
 #include "celldda/exact/expansion.hpp"
+#include "support/vanishing_identity.hpp"
 
 namespace celldda::exact {
 namespace {
@@ -33,37 +31,8 @@ TEST(BoundedDouble, ExactValuesDecideTheirOwnSign) {
   EXPECT_EQ(BoundedDouble(-0x1p-70, 0x1p-20).sign(), 1);
 }
 
-template <class N>
-N vanishing_plus(const std::array<double, 5>& v, double delta) {
-  const N a(v[0]), b(v[1]), c(v[2]), d(v[3]), e(v[4]);
-  const N s = a * c + a * d + b * c + b * d;
-  return (a + b) * (c + d) * (e + a) - s * e - s * a + N(delta);
-}
-
 TEST(BoundedDouble, DecidedSignsAreExact) {
-  const std::uint64_t seed = 20261221;
-  std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
-  std::mt19937_64 random(seed);
-  std::uniform_int_distribution<std::int64_t> significand(-(std::int64_t{1} << 40),
-                                                           std::int64_t{1} << 40);
-  std::uniform_int_distribution<int> exponent(-50, -10), delta_exponent(-100, 40);
-  int decided_nonzero = 0, undecided = 0;
-  for (int i = 0; i < 20000; ++i) {
-    std::array<double, 5> v{};
-    for (double& x : v) x = std::ldexp(static_cast<double>(significand(random)), exponent(random));
-    const double delta = i % 3 == 0 ? 0.0 : std::ldexp(i % 2 ? 1.0 : -1.0, delta_exponent(random));
-    const int exact = vanishing_plus<Expansion>(v, delta).sign();
-    ASSERT_EQ(exact, sign_of(delta));  // the identity holds exactly
-    const int plain = vanishing_plus<BoundedDouble>(v, delta).sign();
-    ASSERT_TRUE(plain == exact || plain == BoundedDouble::undecided)
-        << std::hexfloat << v[0] << " " << v[1] << " " << v[2] << " " << v[3] << " " << v[4]
-        << " delta " << delta << ": filter " << plain << ", exact " << exact;
-    decided_nonzero += plain == exact && exact != 0;
-    undecided += plain == BoundedDouble::undecided;
-  }
-  // Both outcomes occur: large deltas are decided, small ones and zero are not.
-  EXPECT_GT(decided_nonzero, 1000);
-  EXPECT_GT(undecided, 1000);
+  filter_tests::expect_decided_signs_exact<BoundedDouble>(20261221);
 }
 
 // One rounded product or sum of exact doubles, minus its exact value (two_product's or

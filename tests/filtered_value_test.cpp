@@ -1,10 +1,7 @@
 // The sphere predicates' filter (exact/filtered_value.hpp) against exact expansions
-// (exact/expansion.hpp): a sign it decides is the exact sign. The expressions are identities
-// that vanish in exact arithmetic, (a + b)(c + d)(e + a) - S e - S a with S = ac + ad + bc +
-// bd, plus a small double delta: their exact value is delta, while the filter's roundings leave
-// residues of the size of its error bound. A bound that misses any rounding decides a residue's
-// sign; a sound one says undecided or delta's sign. Inputs are multiples of 2^-50 below 2^30,
-// as the filter's conditions ask (its header).
+// (exact/expansion.hpp): a sign it decides is the exact sign. On the vanishing identity of
+// support/vanishing_identity.hpp (shared with bounded_double_test.cpp), and on products of
+// exact pairs.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -17,6 +14,7 @@
 #include "celldda/exact/error_free.hpp"
 #include "celldda/exact/expansion.hpp"
 #include "celldda/exact/filtered_value.hpp"
+#include "support/vanishing_identity.hpp"
 
 namespace celldda::exact {
 namespace {
@@ -30,37 +28,8 @@ TEST(FilteredValue, ExactValuesDecideTheirOwnSign) {
   EXPECT_EQ(FilteredValue(-0x1p-70, 0x1p-200).sign(), -1);
 }
 
-template <class N>
-N vanishing_plus(const std::array<double, 5>& v, double delta) {
-  const N a(v[0]), b(v[1]), c(v[2]), d(v[3]), e(v[4]);
-  const N s = a * c + a * d + b * c + b * d;
-  return (a + b) * (c + d) * (e + a) - s * e - s * a + N(delta);
-}
-
 TEST(FilteredValue, DecidedSignsAreExact) {
-  const std::uint64_t seed = 20261218;
-  std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
-  std::mt19937_64 random(seed);
-  std::uniform_int_distribution<std::int64_t> significand(-(std::int64_t{1} << 40),
-                                                           std::int64_t{1} << 40);
-  std::uniform_int_distribution<int> exponent(-50, -10), delta_exponent(-100, 40);
-  int decided_nonzero = 0, undecided = 0;
-  for (int i = 0; i < 20000; ++i) {
-    std::array<double, 5> v{};
-    for (double& x : v) x = std::ldexp(static_cast<double>(significand(random)), exponent(random));
-    const double delta = i % 3 == 0 ? 0.0 : std::ldexp(i % 2 ? 1.0 : -1.0, delta_exponent(random));
-    const int exact = vanishing_plus<Expansion>(v, delta).sign();
-    ASSERT_EQ(exact, sign_of(delta));  // the identity holds exactly
-    const int filtered = vanishing_plus<FilteredValue>(v, delta).sign();
-    ASSERT_TRUE(filtered == exact || filtered == FilteredValue::undecided)
-        << std::hexfloat << v[0] << " " << v[1] << " " << v[2] << " " << v[3] << " " << v[4]
-        << " delta " << delta << ": filter " << filtered << ", exact " << exact;
-    decided_nonzero += filtered == exact && exact != 0;
-    undecided += filtered == FilteredValue::undecided;
-  }
-  // Both outcomes occur: large deltas are decided, small ones and zero are not.
-  EXPECT_GT(decided_nonzero, 1000);
-  EXPECT_GT(undecided, 1000);
+  filter_tests::expect_decided_signs_exact<FilteredValue>(20261218);
 }
 
 // Products of exact pairs (err 0, nonzero low parts), minus the exact product's eight parts
