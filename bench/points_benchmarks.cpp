@@ -5,7 +5,10 @@
 //   hit-any/<implementation>/cell/<precision>/points-<N>
 // Implementations:
 //   celldda        celldda's exact first_hit and any_hit on a PointIndexGrid
-//                  (celldda_openvdb/point_index_hits.hpp);
+//                  (celldda_openvdb/point_index_hits.hpp), its automatic lookup (the ball
+//                  lists for these radii);
+//   celldda-grid-buckets  the same through the grid's own buckets and the grown walk
+//                  (PointLookup::grid_buckets): what the ball lists gain;
 //   openvdb-recipe the seed's recipe built from OpenVDB parts as a user would: math::DDA on
 //                  the origin + (1/2, 1/2, 1/2) after Ray::clip to the grid's box, each voxel's
 //                  points through a ValueAccessor and getIndices, a double quadratic sphere test,
@@ -74,6 +77,8 @@ struct PointScene {
   PointList list;
   openvdb::tools::PointIndexGrid::Ptr grid;
   std::unique_ptr<vdb::PointIndexSpheres<PointList>> spheres;
+  std::unique_ptr<vdb::PointIndexSpheres<PointList>> bucket_spheres;  // PointLookup::grid_buckets
+  double bucket_setup_seconds = 0;
   openvdb::points::PointDataGrid::Ptr data_grid;  // the same positions, OpenVDB's float offsets
   std::unique_ptr<vdb::PointDataSpheres> data_spheres;
   double data_setup_seconds = 0;
@@ -98,6 +103,10 @@ std::unique_ptr<PointScene> make_scene(std::size_t count, std::size_t ray_count,
   const auto start = std::chrono::steady_clock::now();
   scene->spheres = std::make_unique<vdb::PointIndexSpheres<PointList>>(*scene->grid, scene->list, vdb::PointRadii{radius});
   scene->celldda_setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const auto bucket_start = std::chrono::steady_clock::now();
+  scene->bucket_spheres = std::make_unique<vdb::PointIndexSpheres<PointList>>(
+      *scene->grid, scene->list, vdb::PointRadii{radius}, vdb::PointLookup::grid_buckets);
+  scene->bucket_setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - bucket_start).count();
   scene->data_grid = openvdb::points::createPointDataGrid<openvdb::points::NullCodec, openvdb::points::PointDataGrid>(
       *scene->grid, scene->list, *transform);
   std::uint64_t first_id = 0;
@@ -108,7 +117,8 @@ std::unique_ptr<PointScene> make_scene(std::size_t count, std::size_t ray_count,
   const auto data_start = std::chrono::steady_clock::now();
   scene->data_spheres = std::make_unique<vdb::PointDataSpheres>(*scene->data_grid, vdb::PointDataRadii{radius, ""});
   scene->data_setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - data_start).count();
-  if (scene->spheres->error() != vdb::PointSetError::none || scene->data_spheres->error() != vdb::PointSetError::none) {
+  if (scene->spheres->error() != vdb::PointSetError::none || scene->bucket_spheres->error() != vdb::PointSetError::none ||
+      scene->data_spheres->error() != vdb::PointSetError::none) {
     std::fprintf(stderr, "%s: celldda refused the scene\n", scene->name.c_str());
     std::exit(2);
   }
@@ -255,6 +265,15 @@ bool celldda_any_hit(const PointScene& scene, const Ray<double>& ray) {
   return points::any_hit(scene.spheres->scene(), ray).has_value();
 }
 
+std::int64_t celldda_buckets_first_hit(const PointScene& scene, const Ray<double>& ray) {
+  const std::optional<points::PointHit> hit = points::first_hit(scene.bucket_spheres->scene(), ray);
+  return hit ? static_cast<std::int64_t>(hit->id) : -1;
+}
+
+bool celldda_buckets_any_hit(const PointScene& scene, const Ray<double>& ray) {
+  return points::any_hit(scene.bucket_spheres->scene(), ray).has_value();
+}
+
 std::int64_t celldda_pointdata_first_hit(const PointScene& scene, const Ray<double>& ray) {
   const std::optional<points::PointHit> hit = points::first_hit(scene.data_spheres->scene(), ray);
   return hit ? static_cast<std::int64_t>(hit->id) : -1;
@@ -285,6 +304,7 @@ struct Method {
 
 const Method methods[] = {
     {"celldda", "double", celldda_first_hit, celldda_any_hit, false, false},
+    {"celldda-grid-buckets", "double", celldda_buckets_first_hit, celldda_buckets_any_hit, false, false},
     {"openvdb-recipe", "double", recipe_first_hit, recipe_any_hit, false, false},
     {"embree", "float", embree_first_hit, embree_any_hit, false, false},
     {"brute-force", "double", brute_first_hit, nullptr, true, false},
@@ -355,12 +375,15 @@ void print_answers(const std::vector<std::unique_ptr<PointScene>>& scenes) {
       }
       double bytes = 0, setup = 0;
       if (std::strcmp(m.name, "celldda") == 0) {
-        bytes = static_cast<double>(scene->grid->memUsage() + scene->spheres->reach_tree_bytes());
+        bytes = static_cast<double>(scene->grid->memUsage() + scene->spheres->index_bytes());
         setup = scene->celldda_setup_seconds;
+      } else if (std::strcmp(m.name, "celldda-grid-buckets") == 0) {
+        bytes = static_cast<double>(scene->grid->memUsage() + scene->bucket_spheres->index_bytes());
+        setup = scene->bucket_setup_seconds;
       } else if (std::strcmp(m.name, "openvdb-recipe") == 0) {
         bytes = static_cast<double>(scene->grid->memUsage());
       } else if (std::strcmp(m.name, "celldda-pointdata") == 0) {
-        bytes = static_cast<double>(scene->data_grid->memUsage() + scene->data_spheres->reach_tree_bytes());
+        bytes = static_cast<double>(scene->data_grid->memUsage() + scene->data_spheres->index_bytes());
         setup = scene->data_setup_seconds;
       } else if (std::strcmp(m.name, "openvdb-recipe-pointdata") == 0) {
         bytes = static_cast<double>(scene->data_grid->memUsage());

@@ -38,6 +38,13 @@ struct ScenePoints {
   void getPos(std::size_t n, openvdb::Vec3R& xyz) const { xyz = positions[n]; }
 };
 
+// Every set goes through both lookups (point_set.hpp), on the same rays.
+constexpr vdb::PointLookup lookups[] = {vdb::PointLookup::grid_buckets, vdb::PointLookup::ball_lists};
+
+const char* lookup_name(vdb::PointLookup lookup) {
+  return lookup == vdb::PointLookup::ball_lists ? "ball lists" : "grid buckets";
+}
+
 struct RadiusSet {
   std::string name;
   double uniform = 0;           // in voxels, when per_point is false
@@ -116,19 +123,26 @@ void run_point_data_sets(const PointsStageOptions& o, scenes::PointClusters& clu
   const std::vector<RadiusSet> sets{{"uniform 0.5 voxel", 0.5, false}, {"pscale, 0 to 2.5 voxels", 0, true}};
   for (const RadiusSet& set : sets) {
     const vdb::PointDataRadii radii{set.uniform * voxel, set.per_point ? "pscale" : ""};
-    const vdb::PointDataSpheres spheres(*clusters.points, radii);
-    if (spheres.error() != vdb::PointSetError::none) {
-      result.setup_error = "PointDataGrid, " + set.name + ": " + vdb::describe(spheres.error());
-      return;
+    const std::vector<oracle::points::Ball> balls =
+        testing::point_data_reference_balls(*clusters.points, radii.uniform, radii.attribute);
+    const std::mt19937_64 set_random = random;  // the same rays through both lookups
+    for (const vdb::PointLookup lookup : lookups) {
+      const vdb::PointDataSpheres spheres(*clusters.points, radii, lookup);
+      if (spheres.error() != vdb::PointSetError::none) {
+        result.setup_error = "PointDataGrid, " + set.name + ": " + vdb::describe(spheres.error());
+        return;
+      }
+      PointsRow row;
+      row.grid = "PointDataGrid";
+      row.radii = set.name;
+      row.lookup = lookup_name(lookup);
+      row.points = spheres.point_count();
+      const auto scene = spheres.scene();
+      row.reach = *std::max_element(scene.reach.begin(), scene.reach.end());
+      random = set_random;
+      check_rays(o, random, clusters.positions, scene, balls, row, result);
+      result.rows.push_back(row);
     }
-    PointsRow row;
-    row.grid = "PointDataGrid";
-    row.radii = set.name;
-    row.points = spheres.point_count();
-    row.reach = *std::max_element(spheres.reach().begin(), spheres.reach().end());
-    check_rays(o, random, clusters.positions, spheres.scene(),
-               testing::point_data_reference_balls(*clusters.points, radii.uniform, radii.attribute), row, result);
-    result.rows.push_back(row);
   }
 }
 
@@ -158,20 +172,26 @@ PointsStageResult run_points_stage(const PointsStageOptions& o) {
     if (sets[s].per_point)
       for (std::size_t n = 0; n < points.size(); ++n) radii.push_back(per_point_choices[random() % 6] * voxel);
     const vdb::PointRadii radius_source{sets[s].uniform * voxel, sets[s].per_point ? &radii : nullptr};
-    const vdb::PointIndexSpheres<ScenePoints> spheres(*clusters.index, points, radius_source);
-    if (spheres.error() != vdb::PointSetError::none) {
-      result.setup_error = sets[s].name + ": " + vdb::describe(spheres.error());
-      break;
+    const std::mt19937_64 set_random = random;  // the same rays through both lookups
+    for (const vdb::PointLookup lookup : lookups) {
+      const vdb::PointIndexSpheres<ScenePoints> spheres(*clusters.index, points, radius_source, lookup);
+      if (spheres.error() != vdb::PointSetError::none) {
+        result.setup_error = sets[s].name + ": " + vdb::describe(spheres.error());
+        break;
+      }
+      std::vector<points::Sphere> balls;
+      for (std::uint64_t n = 0; n < points.size(); ++n) balls.push_back(spheres.ball(n));
+      PointsRow row;
+      row.grid = "PointIndexGrid";
+      row.radii = sets[s].name;
+      row.lookup = lookup_name(lookup);
+      row.points = points.size();
+      const auto scene = spheres.scene();
+      row.reach = *std::max_element(scene.reach.begin(), scene.reach.end());
+      random = set_random;
+      check_rays(o, random, clusters.positions, scene, testing::reference_balls(balls), row, result);
+      result.rows.push_back(row);
     }
-    std::vector<points::Sphere> balls;
-    for (std::uint64_t n = 0; n < points.size(); ++n) balls.push_back(spheres.ball(n));
-    PointsRow row;
-    row.grid = "PointIndexGrid";
-    row.radii = sets[s].name;
-    row.points = points.size();
-    row.reach = *std::max_element(spheres.reach().begin(), spheres.reach().end());
-    check_rays(o, random, clusters.positions, spheres.scene(), testing::reference_balls(balls), row, result);
-    result.rows.push_back(row);
   }
   if (result.setup_error.empty()) run_point_data_sets(o, clusters, result);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -25,12 +25,13 @@ struct PointsStageOptions {
 struct PointsRow {
   std::string grid;              ///< PointIndexGrid (with the point array) or PointDataGrid
   std::string radii;             ///< how the balls' radii were chosen
+  std::string lookup;            ///< "grid buckets" or "ball lists" (vdb::PointLookup)
   std::uint64_t points = 0;      ///< balls in the set
   std::uint64_t rays = 0;
   std::uint64_t rays_hit = 0;    ///< rays the brute force finds some hit for
   std::uint64_t hits = 0;        ///< hits, all rays together
   std::uint64_t differences = 0; ///< rays on which some query differs from the brute force
-  std::int64_t reach = 0;        ///< the walk's reach (cells, largest axis)
+  std::int64_t reach = 0;        ///< the walk's reach (cells, largest axis; 0 for ball lists)
 };
 
 /// What the stage found.

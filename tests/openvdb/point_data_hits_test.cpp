@@ -3,7 +3,8 @@
 // OpenVDB's own API (tests/support/point_data_reference.hpp) and their centres T + s (v + w)
 // formed exactly by the CORE reference of oracle/points: nothing of the adapter's reading or of
 // grid_point_center.hpp is used. Every position codec OpenVDB has for
-// Vec3f; radii uniform and from a "pscale" attribute; maps uniform, anisotropic, translated.
+// Vec3f; radii uniform and from a "pscale" attribute; maps uniform, anisotropic, translated;
+// each set through both lookups, the grid's buckets and the ball lists.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -116,20 +117,25 @@ void check_codec(const char* codec, std::mt19937_64& random, Tally& tally) {
     for (int trial = 0; trial < 8; ++trial) {
       const Scene scene = random_scene(random, setup);
       const pts::PointDataGrid::Ptr grid = grid_of<Codec>(scene, *setup.transform);
-      const PointDataSpheres spheres(*grid, PointDataRadii{scene.uniform_radius, scene.radii.empty() ? "" : "pscale"});
+      const PointDataRadii radii{scene.uniform_radius, scene.radii.empty() ? "" : "pscale"};
+      const PointDataSpheres buckets(*grid, radii, PointLookup::grid_buckets);
+      const PointDataSpheres lists(*grid, radii, PointLookup::ball_lists);
       const std::string where = std::string(codec) + ", " + setup.name + ", trial " + std::to_string(trial);
-      ASSERT_EQ(spheres.error(), PointSetError::none) << where << ": " << describe(spheres.error());
+      ASSERT_EQ(buckets.error(), PointSetError::none) << where << ": " << describe(buckets.error());
+      ASSERT_EQ(lists.error(), PointSetError::none) << where << ": " << describe(lists.error());
+      ASSERT_EQ(lists.lookup(), PointLookup::ball_lists);
       const std::vector<oracle::points::Ball> balls = testing::point_data_reference_balls(
           *grid, scene.uniform_radius, scene.radii.empty() ? "" : "pscale");
-      ASSERT_EQ(spheres.point_count(), balls.size()) << where;
+      ASSERT_EQ(buckets.point_count(), balls.size()) << where;
       ASSERT_EQ(balls.size(), scene.positions.size()) << where;
-      for (std::uint64_t n = 0; n < balls.size(); ++n) tally.tails += points::has_center_tail(spheres.ball(n));
+      for (std::uint64_t n = 0; n < balls.size(); ++n) tally.tails += points::has_center_tail(buckets.ball(n));
       ++tally.sets;
       for (int r = 0; r < 25; ++r) {
         const Ray<double> ray = random_ray(random, scene, setup);
         SCOPED_TRACE(where + ", ray " + testing::hex_ray(ray));
-        const testing::PointHitsCheck check = testing::check_point_hits(spheres.scene(), balls, ray);
-        ASSERT_EQ(check.difference, "");
+        const testing::PointHitsCheck check = testing::check_point_hits(buckets.scene(), balls, ray);
+        ASSERT_EQ(check.difference, "") << "grid buckets";
+        ASSERT_EQ(testing::check_point_hits(lists.scene(), balls, ray).difference, "") << "ball lists";
         ++tally.rays;
         tally.hits += check.expected.size();
         tally.rays_hit += !check.expected.empty();

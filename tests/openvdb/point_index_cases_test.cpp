@@ -35,12 +35,27 @@ struct Fixture {
     grid = ::openvdb::tools::createPointIndexGrid<::openvdb::tools::PointIndexGrid>(points, *transform);
     spheres.emplace(*grid, points, radii_in);
   }
+  Fixture(std::vector<::openvdb::Vec3R> positions, PointRadii radii_in, PointLookup lookup) {
+    ::openvdb::initialize();
+    points.positions = std::move(positions);
+    grid = ::openvdb::tools::createPointIndexGrid<::openvdb::tools::PointIndexGrid>(
+        points, *::openvdb::math::Transform::createLinearTransform(1.0));
+    spheres.emplace(*grid, points, radii_in, lookup);
+  }
 };
 
-TEST(PointIndexCases, ABallReachingIntoTheNextCellIsHit) {
+// The hit cases run through both lookups.
+class PointIndexCases : public ::testing::TestWithParam<PointLookup> {};
+INSTANTIATE_TEST_SUITE_P(Lookups, PointIndexCases,
+                         ::testing::Values(PointLookup::grid_buckets, PointLookup::ball_lists),
+                         [](const ::testing::TestParamInfo<PointLookup>& case_info) {
+                           return case_info.param == PointLookup::ball_lists ? "BallLists" : "GridBuckets";
+                         });
+
+TEST_P(PointIndexCases, ABallReachingIntoTheNextCellIsHit) {
   // The ball of radius 0.4 at x = 0.45 lies in cell 0 and reaches x = 0.85; the ray at x = 0.8
   // passes only cells with i = 1 (the seed's figure: a node DDA on cell 1's points clips it).
-  Fixture f({{0.45, 0, 0}}, PointRadii{0.4});
+  Fixture f({{0.45, 0, 0}}, PointRadii{0.4}, GetParam());
   ASSERT_EQ(f.spheres->error(), PointSetError::none);
   const Ray<double> ray{{0.8, -5, 0}, {0, 1, 0}, 0, 10};
   const std::optional<points::PointHit> hit = points::first_hit(f.spheres->scene(), ray);
@@ -50,8 +65,8 @@ TEST(PointIndexCases, ABallReachingIntoTheNextCellIsHit) {
   EXPECT_NEAR(hit->t, 5 - std::sqrt(0.4 * 0.4 - 0.35 * 0.35), 1e-12);  // a sanity value only
 }
 
-TEST(PointIndexCases, EqualEntryTimesGoToTheSmallerIndex) {
-  Fixture f({{3, 0.25, 0}, {-2, 0, 0}, {3, 0.25, 0}, {3, -0.25, 0}}, PointRadii{0.5});
+TEST_P(PointIndexCases, EqualEntryTimesGoToTheSmallerIndex) {
+  Fixture f({{3, 0.25, 0}, {-2, 0, 0}, {3, 0.25, 0}, {3, -0.25, 0}}, PointRadii{0.5}, GetParam());
   const Ray<double> ray{{0, 0, 0}, {1, 0, 0}, 0, 10};
   // Points 0, 2 and 3 are entered at the same time, 3 - sqrt(0.1875); point 1 lies behind.
   const std::optional<points::PointHit> hit = points::first_hit(f.spheres->scene(), ray);
@@ -65,8 +80,8 @@ TEST(PointIndexCases, EqualEntryTimesGoToTheSmallerIndex) {
   EXPECT_EQ(all, (std::vector<std::uint64_t>{0, 2, 3}));
 }
 
-TEST(PointIndexCases, ARayStartingInsideHitsAtT0) {
-  Fixture f({{1, 1, 1}}, PointRadii{0.75});
+TEST_P(PointIndexCases, ARayStartingInsideHitsAtT0) {
+  Fixture f({{1, 1, 1}}, PointRadii{0.75}, GetParam());
   const Ray<double> ray{{1.5, 1, 1}, {0, 0, -1}, 0.125, 10};
   const std::optional<points::PointHit> hit = points::first_hit(f.spheres->scene(), ray);
   ASSERT_TRUE(hit);
@@ -75,8 +90,8 @@ TEST(PointIndexCases, ARayStartingInsideHitsAtT0) {
   EXPECT_EQ(hit->position, (std::array<double, 3>{1.5, 1, 0.875}));
 }
 
-TEST(PointIndexCases, ATangentRayHitsAtItsOnePoint) {
-  Fixture f({{0, 1, 0}}, PointRadii{1});
+TEST_P(PointIndexCases, ATangentRayHitsAtItsOnePoint) {
+  Fixture f({{0, 1, 0}}, PointRadii{1}, GetParam());
   const Ray<double> ray{{-5, 0, 0}, {1, 0, 0}, 0, 10};
   const std::optional<points::PointHit> hit = points::first_hit(f.spheres->scene(), ray);
   ASSERT_TRUE(hit);
@@ -87,8 +102,8 @@ TEST(PointIndexCases, ATangentRayHitsAtItsOnePoint) {
   EXPECT_FALSE(points::first_hit(f.spheres->scene(), Ray<double>{{-5, -0x1p-40, 0}, {1, 0, 0}, 0, 10}));
 }
 
-TEST(PointIndexCases, AZeroRadiusPointOnTheRayIsHit) {
-  Fixture f({{2, 0.5, 0.5}}, PointRadii{0});
+TEST_P(PointIndexCases, AZeroRadiusPointOnTheRayIsHit) {
+  Fixture f({{2, 0.5, 0.5}}, PointRadii{0}, GetParam());
   const Ray<double> ray{{0, 0.5, 0.5}, {1, 0, 0}, 0, 10};
   const std::optional<points::PointHit> hit = points::first_hit(f.spheres->scene(), ray);
   ASSERT_TRUE(hit);
@@ -96,10 +111,10 @@ TEST(PointIndexCases, AZeroRadiusPointOnTheRayIsHit) {
   EXPECT_EQ(hit->normal, (std::array<double, 3>{-1, 0, 0}));  // -d / |d| for a zero radius
 }
 
-TEST(PointIndexCases, PerPointRadiiGrowTheReachByTheLargest) {
-  Fixture f({{0, 0, 0}, {10, 0, 0}}, PointRadii{});
+TEST_P(PointIndexCases, PerPointRadiiGrowTheReachByTheLargest) {
+  Fixture f({{0, 0, 0}, {10, 0, 0}}, PointRadii{}, GetParam());
   const std::vector<double> radii{0.25, 2.5};
-  PointIndexSpheres<PointList> spheres(*f.grid, f.points, PointRadii{0, &radii});
+  PointIndexSpheres<PointList> spheres(*f.grid, f.points, PointRadii{0, &radii}, GetParam());
   ASSERT_EQ(spheres.error(), PointSetError::none);
   EXPECT_EQ(spheres.max_radius(), 2.5);
   EXPECT_EQ(spheres.reach(), (std::array<std::int64_t, 3>{3, 3, 3}));
@@ -110,8 +125,8 @@ TEST(PointIndexCases, PerPointRadiiGrowTheReachByTheLargest) {
   EXPECT_EQ(hit->id, 1u);
 }
 
-TEST(PointIndexCases, SinksStopAndAnyHitStopsAtTheFirstFound) {
-  Fixture f({{1, 0, 0}, {2, 0, 0}, {3, 0, 0}}, PointRadii{0.25});
+TEST_P(PointIndexCases, SinksStopAndAnyHitStopsAtTheFirstFound) {
+  Fixture f({{1, 0, 0}, {2, 0, 0}, {3, 0, 0}}, PointRadii{0.25}, GetParam());
   const Ray<double> ray{{0, 0, 0}, {1, 0, 0}, 0, 10};
   int reported = 0;
   const points::PointQueryStatus status =
@@ -128,8 +143,8 @@ TEST(PointIndexCases, SinksStopAndAnyHitStopsAtTheFirstFound) {
   EXPECT_FALSE(any_status.stopped);
 }
 
-TEST(PointIndexCases, AnEmptySetHasNoHits) {
-  Fixture f({}, PointRadii{1});
+TEST_P(PointIndexCases, AnEmptySetHasNoHits) {
+  Fixture f({}, PointRadii{1}, GetParam());
   ASSERT_EQ(f.spheres->error(), PointSetError::none);
   points::PointQueryStatus status;
   EXPECT_FALSE(points::first_hit(f.spheres->scene(), Ray<double>{{0, 0, 0}, {1, 1, 1}, 0, 100}, &status));
@@ -137,8 +152,8 @@ TEST(PointIndexCases, AnEmptySetHasNoHits) {
   EXPECT_EQ(status.points_tested, 0u);
 }
 
-TEST(PointIndexCases, RaysOutsideTheDomainAreRefused) {
-  Fixture f({{1, 0, 0}}, PointRadii{0.5});
+TEST_P(PointIndexCases, RaysOutsideTheDomainAreRefused) {
+  Fixture f({{1, 0, 0}}, PointRadii{0.5}, GetParam());
   points::PointQueryStatus status;
   EXPECT_FALSE(points::first_hit(f.spheres->scene(),
                                  Ray<double>{{0, 0, 0}, {1, 0, 0}, 0, INFINITY}, &status));
@@ -150,7 +165,7 @@ TEST(PointIndexCases, RaysOutsideTheDomainAreRefused) {
                    .ok());
 }
 
-TEST(PointIndexCases, PointSetsThatCannotBeTracedSayWhy) {
+TEST(PointIndexCaseRefusals, PointSetsThatCannotBeTracedSayWhy) {
   namespace math = ::openvdb::math;
   {
     math::Transform::Ptr rotated = math::Transform::createLinearTransform(1.0);
@@ -171,6 +186,17 @@ TEST(PointIndexCases, PointSetsThatCannotBeTracedSayWhy) {
             PointSetError::point_outside_domain);
   EXPECT_EQ(Fixture({{1, 0, 0}}, PointRadii{5000}).spheres->error(), PointSetError::reach_too_large);
   {
+    // 4100 balls reaching 81^3 cells each: over 2^32 slots (a listing and at most one count a
+    // cell reached), refused before anything is built.
+    std::vector<::openvdb::Vec3R> many;
+    for (int n = 0; n < 4100; ++n) many.emplace_back(n % 16, n / 16 % 16, n / 256);
+    EXPECT_EQ(Fixture(many, PointRadii{40}, PointLookup::ball_lists).spheres->error(),
+              PointSetError::too_many_listings);
+  }
+  // A ball reaching 5^3 cells: more than 27 listings a point, so automatic takes the buckets.
+  EXPECT_EQ(Fixture({{1, 0, 0}}, PointRadii{2}).spheres->lookup(), PointLookup::grid_buckets);
+  EXPECT_EQ(Fixture({{1, 0, 0}}, PointRadii{0.5}).spheres->lookup(), PointLookup::ball_lists);
+  {
     Fixture f({{1, 0, 0}, {2, 0, 0}}, PointRadii{1});
     PointList fewer;
     fewer.positions = {{1, 0, 0}};
@@ -180,7 +206,7 @@ TEST(PointIndexCases, PointSetsThatCannotBeTracedSayWhy) {
   for (PointSetError e : {PointSetError::map_not_axis_aligned, PointSetError::index_out_of_range,
                           PointSetError::radius_count, PointSetError::point_outside_domain,
                           PointSetError::radius_outside_domain, PointSetError::cell_out_of_range,
-                          PointSetError::reach_too_large})
+                          PointSetError::reach_too_large, PointSetError::too_many_listings})
     EXPECT_STRNE(describe(e), describe(PointSetError::none));
 }
 

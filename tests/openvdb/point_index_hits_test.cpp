@@ -3,7 +3,8 @@
 // reference of oracle/points (hit or not, and the exact order of entry times), never by the
 // library's walk. Point sets are
 // concentrated on cell boundaries, half-integers and leaf boundaries; radii from 0 to several
-// voxels, uniform and per point; maps uniform, anisotropic and translated.
+// voxels, uniform and per point; maps uniform, anisotropic and translated; each set through both
+// lookups, the grid's buckets and the ball lists.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -98,23 +99,29 @@ TEST(PointIndexHits, EveryQueryMatchesTheBruteForce) {
       const Scene scene = random_scene(random, *setup.transform, voxel);
       const auto grid = ::openvdb::tools::createPointIndexGrid<::openvdb::tools::PointIndexGrid>(
           scene.points, *setup.transform);
-      const Spheres spheres(*grid, scene.points,
-                            PointRadii{scene.uniform_radius, scene.radii.empty() ? nullptr : &scene.radii});
-      ASSERT_EQ(spheres.error(), PointSetError::none) << setup.name;
-      displaced_sets += spheres.displacement() > 0;
+      const PointRadii radii{scene.uniform_radius, scene.radii.empty() ? nullptr : &scene.radii};
+      const Spheres buckets(*grid, scene.points, radii, PointLookup::grid_buckets);
+      const Spheres lists(*grid, scene.points, radii, PointLookup::ball_lists);
+      ASSERT_EQ(buckets.error(), PointSetError::none) << setup.name;
+      ASSERT_EQ(lists.error(), PointSetError::none) << setup.name;
+      ASSERT_EQ(lists.lookup(), PointLookup::ball_lists);
+      displaced_sets += buckets.displacement() > 0;
       std::vector<points::Sphere> balls;
-      for (std::uint64_t n = 0; n < scene.points.size(); ++n) balls.push_back(spheres.ball(n));
+      for (std::uint64_t n = 0; n < scene.points.size(); ++n) balls.push_back(buckets.ball(n));
       for (int r = 0; r < 30; ++r) {
         const Ray<double> ray = random_ray(random, scene, *setup.transform);
         SCOPED_TRACE(setup.name + " trial " + std::to_string(trial) + " ray " + testing::hex_ray(ray));
-        const testing::PointHitsCheck check = testing::check_point_hits(spheres.scene(), balls, ray);
-        EXPECT_EQ(check.difference, "");
-        ++rays;
-        rays_hit += !check.expected.empty();
-        rays_hit_twice += check.expected.size() >= 2;
-        hits_seen += check.expected.size();
-        tested_all += check.tested_for_all;
-        tested_first += check.tested_for_first;
+        for (const Spheres* spheres : {&buckets, &lists}) {
+          const testing::PointHitsCheck check = testing::check_point_hits(spheres->scene(), balls, ray);
+          EXPECT_EQ(check.difference, "") << (spheres == &lists ? "ball lists" : "grid buckets");
+          tested_all += check.tested_for_all;
+          tested_first += check.tested_for_first;
+          if (spheres == &lists) continue;
+          ++rays;
+          rays_hit += !check.expected.empty();
+          rays_hit_twice += check.expected.size() >= 2;
+          hits_seen += check.expected.size();
+        }
       }
     }
   }

@@ -10,6 +10,7 @@ add_executable(celldda_points_tests
   sphere_hit_cases_test.cpp
   sphere_search_paths_test.cpp
   grown_cells_test.cpp
+  ball_lists_test.cpp
   box_reject_test.cpp
   grid_point_center_test.cpp)
 target_link_libraries(celldda_points_tests PRIVATE

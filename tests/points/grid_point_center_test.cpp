@@ -2,7 +2,8 @@
 // decisions on such a centre (a double plus a tail), against the CORE reference of
 // oracle/points, which forms T + s (v + w) itself. Maps, voxels and offsets are those that make
 // the centre need a tail: voxel sizes that are not powers of two, translations, far voxels,
-// offsets of every float magnitude and the fixed-point codecs' steps.
+// offsets of every float magnitude and the fixed-point codecs' steps. The ball's cell box
+// (grid_point_cell_box) on faces and against world::locate of its extreme points.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -15,6 +16,7 @@
 #include "celldda/points/grid_point_center.hpp"
 #include "celldda/points/sphere_hit.hpp"
 #include "celldda/world/axis_map.hpp"
+#include "celldda/world/world_exact.hpp"
 #include "celldda_oracle_points/sphere_reference.hpp"
 
 namespace celldda::points {
@@ -176,6 +178,70 @@ TEST(GridPointCenter, EntriesMatchTheReference) {
               static_cast<unsigned long long>(tails), static_cast<unsigned long long>(hits));
   EXPECT_GT(tails, cases / 2);  // the tails are what this test is about
   EXPECT_GT(hits, cases / 4);
+}
+
+// The cell box's ends where they are known: an extreme coordinate on a face k - 1/2 belongs to
+// cell k (cells are half-open in index space, whichever the scale's sign), and a coordinate
+// just below it to cell k - 1. Voxel sizes 1, 0.5 and -0.25 keep every value exact.
+TEST(GridPointCellBox, AnEndOnAFaceBelongsToTheCellAboveIt) {
+  for (const double scale : {1.0, 0.5, -0.25}) {
+    const world::AxisMap map = make_map({0.75, 0, -3}, {scale, scale, scale});
+    const double s = std::fabs(scale);
+    // Offset 0.25 and a radius of a quarter voxel: u spans [v, v + 1/2], so the upper end lies
+    // on cell v + 1's lower face.
+    CellBox box = grid_point_cell_box(map, {7, -7, 0}, {0.25f, 0.25f, 0.25f}, 0.25 * s);
+    EXPECT_EQ(box.lo, (Index3{7, -7, 0})) << "scale " << scale;
+    EXPECT_EQ(box.hi, (Index3{8, -6, 1})) << "scale " << scale;
+    // A radius one step below reaches no further than cell v.
+    box = grid_point_cell_box(map, {7, -7, 0}, {0.25f, 0.25f, 0.25f}, std::nextafter(0.25 * s, 0.0));
+    EXPECT_EQ(box.hi, (Index3{7, -7, 0})) << "scale " << scale;
+    // Offset -0.25 and radius 0.25 |s|: u spans [v - 1/2, v], the lower end on cell v's face.
+    box = grid_point_cell_box(map, {7, -7, 0}, {-0.25f, -0.25f, -0.25f}, 0.25 * s);
+    EXPECT_EQ(box.lo, (Index3{7, -7, 0})) << "scale " << scale;
+    box = grid_point_cell_box(map, {7, -7, 0}, {-0.25f, -0.25f, -0.25f}, std::nextafter(0.25 * s, 1.0));
+    EXPECT_EQ(box.lo, (Index3{6, -8, -1})) << "scale " << scale;
+  }
+}
+
+// Where the centre is a double (a power-of-two voxel size, no translation, no tail), the box's
+// ends are the exact cells of the extreme points c_a -+ r, which world::locate finds by
+// another route (the world line c_a + t r at t = -+1).
+TEST(GridPointCellBox, AgreesWithLocatingTheExtremePoints) {
+  const std::uint64_t seed = 20261222;
+  std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
+  std::mt19937_64 random(seed);
+  std::uniform_int_distribution<std::int32_t> near(-40, 40);
+  std::uniform_real_distribution<float> offset(-0.5f, 0.5f);
+  std::uniform_real_distribution<double> radius(0, 3);
+  exact::PathCounts counts;
+  int compared = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const double scale = std::ldexp(random() % 2 ? 1.0 : -1.0, static_cast<int>(random() % 7) - 3);
+    const world::AxisMap map = make_map({0, 0, 0}, {scale, scale, scale});
+    std::array<std::int32_t, 3> voxel{near(random), near(random), near(random)};
+    if (random() % 4 == 0) voxel[0] = static_cast<std::int32_t>(random() % 2 ? 0x7FFFFFF0 : -0x7FFFFFF0);
+    std::array<float, 3> w{offset(random), offset(random), offset(random)};
+    if (random() % 4 == 0) w[1] = 0.5f;  // the point on a face
+    // Radii in voxels, often landing an end on a face: 1/2 - w apart.
+    double r = radius(random) * std::fabs(scale);
+    if (random() % 3 == 0) r = (0.5 + static_cast<double>(random() % 3) - w[2]) * std::fabs(scale);
+    const Sphere ball = grid_point_ball(map, voxel, w, r);
+    if (has_center_tail(ball)) continue;
+    const CellBox box = grid_point_cell_box(map, voxel, w, r);
+    for (int a = 0; a < 3; ++a) {
+      const world::WorldAxis axis = world::WorldAxis::of(ball.center[a], r, 0, scale);
+      const double lower_end = scale > 0 ? -1 : 1;
+      const exact::Located lo = world::locate(axis, lower_end, 0.5, counts);
+      const exact::Located hi = world::locate(axis, -lower_end, 0.5, counts);
+      ASSERT_TRUE(lo.in_range && hi.in_range);
+      ASSERT_EQ(box.lo[a], lo.index) << "trial " << trial << " axis " << a << " voxel " << voxel[a]
+                                     << " offset " << std::hexfloat << w[a] << " radius " << r << " scale " << scale;
+      ASSERT_EQ(box.hi[a], hi.index) << "trial " << trial << " axis " << a << " voxel " << voxel[a]
+                                     << " offset " << std::hexfloat << w[a] << " radius " << r << " scale " << scale;
+    }
+    ++compared;
+  }
+  EXPECT_GT(compared, 10000);
 }
 
 }  // namespace

@@ -5,17 +5,23 @@
 // its index in the grid's own order: leaves in tree order, each leaf's points in attribute
 // order (what openvdb::points::pointOffsets counts).
 //
-// Set-up, once (celldda/points/grown_cells.hpp gives the reasons):
+// Set-up, once (celldda/points/grown_cells.hpp and ball_lists.hpp give the reasons):
 //   - the grid's map must be axis-aligned (celldda_openvdb/world.hpp), and "P" of Vec3f;
 //   - every point is read once: its ball must lie in sphere_hit.hpp's domain (its exact
 //     position on the 2^-112 grid), and its exact cell, v + floor(w + 1/2), lies within the
 //     displacement e of its voxel (w may be anything a codec decodes, not only [-1/2, 1/2));
 //   - each leaf's attribute handles are bound once (binding allocates), so queries do not;
-//   - the reach view is every voxel holding points, dilated by the largest reach, as a
-//     MaskTree.
+//   - then one of two lookups (PointLookup, point_set.hpp), as for a PointIndexGrid
+//     (point_index_hits.hpp). Ball lists: each ball's exact cell box
+//     (points::grid_point_cell_box), every cell listing the balls that reach it
+//     (ball_list_tree.hpp), walked with a reach of zero, and each point's voxel, offset and
+//     radius copied into one array, so that a listed ball costs no search of the leaves. Grid
+//     buckets: the reach view is every voxel holding points, dilated by the largest reach, as
+//     a MaskTree.
 // Queries run on scene() with celldda/points/point_hits.hpp's first_hit, any_hit and
-// for_each_hit. They only read the grid; each holds its own cache of leaves and their
-// handles (Cursor, neighbour_leaves.hpp), so any number of threads may query at once.
+// for_each_hit. They only read the grid and the set-up's state; each holds its own cache of
+// leaves and their handles (Cursor, neighbour_leaves.hpp) or its lists' cursor, so any number
+// of threads may query at once.
 #pragma once
 
 #include <algorithm>
@@ -31,10 +37,12 @@
 #include <openvdb/openvdb.h>
 #include <openvdb/points/PointDataGrid.h>
 
+#include "celldda/points/ball_lists.hpp"
 #include "celldda/points/grid_point_center.hpp"
 #include "celldda/points/grown_cells.hpp"
 #include "celldda/points/point_hits.hpp"
 #include "celldda/points/sphere_hit.hpp"
+#include "celldda_openvdb/ball_list_tree.hpp"
 #include "celldda_openvdb/neighbour_leaves.hpp"
 #include "celldda_openvdb/point_set.hpp"
 #include "celldda_openvdb/tree_view.hpp"
@@ -66,7 +74,8 @@ class PointDataSpheres : public PointSetBase<PointDataSpheres> {
   };
 
  public:
-  PointDataSpheres(const ::openvdb::points::PointDataGrid& grid, PointDataRadii radii)
+  PointDataSpheres(const ::openvdb::points::PointDataGrid& grid, PointDataRadii radii,
+                   PointLookup lookup = PointLookup::automatic)
       : tree_(grid.tree()), radii_(std::move(radii)) {
     if (!take_map(grid)) return;
     if (radii_.attribute.empty() && !radius_in_domain(radii_.uniform)) {
@@ -75,21 +84,32 @@ class PointDataSpheres : public PointSetBase<PointDataSpheres> {
     }
     error_ = bind_leaves();
     if (error_ == PointSetError::none) error_ = read_points();
-    if (error_ == PointSetError::none) finish_reach();
+    if (error_ != PointSetError::none || !take_reach()) return;
+    if (lookup != PointLookup::grid_buckets) {
+      if (take_ball_lists(store_points(), lookup)) return;
+      stored_ = {};  // only the lists read them
+    }
+    grow_reach_tree();
   }
 
   /// The number of points (ids run from 0 to this).
   std::uint64_t point_count() const { return point_count_; }
 
-  /// One query's view of the buckets (point_hits.hpp): the leaves around the cells of the
-  /// last steps with their bound handles, each found once (neighbour_leaves.hpp), so that a
-  /// step's slab of cells costs no search where it stays within leaves already seen.
+  /// One query's view of the buckets (point_hits.hpp). With grid buckets: the leaves around
+  /// the cells of the last steps with their bound handles, each found once
+  /// (neighbour_leaves.hpp), so that a step's slab of cells costs no search where it stays
+  /// within leaves already seen. With ball lists: the lists' cursor, which tests a ball at the
+  /// first cell of the walk that lists it.
   class Cursor {
    public:
-    explicit Cursor(const PointDataSpheres& spheres) : spheres_(spheres), leaves_(spheres.tree_) {}
-    /// Each point of voxel `cell` as (its id, its ball); false when f stopped.
+    explicit Cursor(const PointDataSpheres& spheres) : spheres_(spheres), leaves_(spheres.tree_) {
+      if (spheres.lists()) lists_.emplace(*spheres.lists());
+    }
+    /// Each point of voxel `cell` as (its id, its ball), or with ball lists each ball that
+    /// reaches `cell` and not the cell asked before; false when f stopped.
     template <class F>
     bool for_each_point(const Index3& cell, F&& f) {
+      if (lists_) return lists_->for_each_new(cell, [&](std::uint64_t id) { return f(id, spheres_.stored_ball(id)); });
       const ::openvdb::Coord ijk(cell[0], cell[1], cell[2]);
       const BoundLeaf* bound = leaves_.at(ijk, [&](const Leaf* leaf) {
         return leaf == nullptr ? nullptr : &spheres_.bound_leaf(leaf);
@@ -101,6 +121,7 @@ class PointDataSpheres : public PointSetBase<PointDataSpheres> {
    private:
     const PointDataSpheres& spheres_;
     NeighbourLeaves<Tree, const BoundLeaf*> leaves_;
+    std::optional<BallListTree::Cursor> lists_;
   };
   Cursor cursor() const { return Cursor(*this); }
 
@@ -135,6 +156,42 @@ class PointDataSpheres : public PointSetBase<PointDataSpheres> {
     const ::openvdb::Vec3f w = bound.positions.get(index);
     const double radius = bound.radii ? static_cast<double>(bound.radii->get(index)) : radii_.uniform;
     return points::grid_point_ball(map_, voxel, {w[0], w[1], w[2]}, radius);
+  }
+
+  // A point as the ball lists' queries read it (its radius when the radii are an attribute).
+  struct StoredPoint {
+    std::array<std::int32_t, 3> voxel;
+    std::array<float, 3> offset;
+    float radius;
+  };
+
+  points::Sphere stored_ball(std::uint64_t id) const {
+    const StoredPoint& p = stored_[id];
+    return points::grid_point_ball(map_, p.voxel, p.offset,
+                                   radii_.attribute.empty() ? radii_.uniform : static_cast<double>(p.radius));
+  }
+
+  // Copies every point into stored_ and returns the cell boxes of their balls, by id.
+  std::vector<points::CellBox> store_points() {
+    std::vector<points::CellBox> boxes;
+    stored_.reserve(point_count_);
+    boxes.reserve(point_count_);
+    for (const BoundLeaf& bound : leaves_) {
+      ::openvdb::Index begin = 0;
+      for (::openvdb::Index offset = 0; offset < Leaf::SIZE; ++offset) {
+        const ::openvdb::Index end = end_of(*bound.leaf, offset);
+        const ::openvdb::Coord ijk = bound.leaf->offsetToGlobalCoord(offset);
+        for (::openvdb::Index i = begin; i < end; ++i) {
+          const ::openvdb::Vec3f w = bound.positions.get(i);
+          const float radius = bound.radii ? bound.radii->get(i) : 0.0f;
+          stored_.push_back(StoredPoint{{ijk[0], ijk[1], ijk[2]}, {w[0], w[1], w[2]}, radius});
+          boxes.push_back(points::grid_point_cell_box(map_, stored_.back().voxel, stored_.back().offset,
+                                                      bound.radii ? static_cast<double>(radius) : radii_.uniform));
+        }
+        begin = end;
+      }
+    }
+    return boxes;
   }
 
   template <class F>
@@ -216,6 +273,7 @@ class PointDataSpheres : public PointSetBase<PointDataSpheres> {
   using AddressedLeaf = std::pair<const Leaf*, const BoundLeaf*>;
   std::vector<BoundLeaf> leaves_;            // in tree order: first_id increasing
   std::vector<AddressedLeaf> by_address_;    // the same, sorted by leaf address
+  std::vector<StoredPoint> stored_;           // by id; with ball lists only
   std::uint64_t point_count_ = 0;
 };
 

@@ -2,18 +2,24 @@
 // the indices of the user's point array (OpenVDB's PointArray: size() and getPos(n, Vec3R&),
 // world positions), and each point is a ball of a uniform radius or of its own radius.
 //
-// Set-up, once (celldda/points/grown_cells.hpp gives the reasons):
+// Set-up, once (celldda/points/grown_cells.hpp and ball_lists.hpp give the reasons):
 //   - the grid's map must be axis-aligned (celldda_openvdb/world.hpp); points and rays are in
 //     world space and every ball decision is exact in world space;
 //   - every point is read once: its exact cell (the cell whose world box holds it, decided
 //     exactly) against the voxel OpenVDB bucketed it in, which rounds; the largest difference
 //     is the displacement e of Claim 1. The largest radius and e give the reach;
-//   - the reach view is the grid's topology dilated by the largest reach (26-neighbour steps,
-//     one voxel per step on every axis), as a MaskTree.
+//   - then one of two lookups (PointLookup). Ball lists: each ball's cell box, its two extreme
+//     coordinates on each axis located exactly, and every cell listing the balls that reach it
+//     (celldda_openvdb/ball_list_tree.hpp), walked with a reach of zero. Grid buckets: the
+//     grid's own buckets, and the grid's topology dilated by the largest reach (26-neighbour
+//     steps, one voxel per step on every axis) as the reach view. The lists are the faster
+//     (one lookup a step, not a slab of them) while the balls are small; automatic takes them
+//     while they hold at most 27 listings a point on average (a box of 3 x 3 x 3 cells: radii up
+//     to about a voxel), the buckets beyond.
 // Queries run on scene(), with celldda/points/point_hits.hpp's first_hit, any_hit and
-// for_each_hit; they read the grid, the point array and the radii and never write them, and
-// each query holds its own unregistered ValueAccessor (Cursor), so any number of threads may
-// query at once.
+// for_each_hit; they read the grid, the point array, the radii and the lists and never write
+// them, and each query holds its own unregistered ValueAccessor (Cursor), so any number of
+// threads may query at once.
 #pragma once
 
 #include <algorithm>
@@ -21,6 +27,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -28,6 +35,7 @@
 #include <openvdb/tools/PointIndexGrid.h>
 
 #include "celldda/exact/path_counts.hpp"
+#include "celldda/points/ball_lists.hpp"
 #include "celldda/points/grown_cells.hpp"
 #include "celldda/points/point_hits.hpp"
 #include "celldda/points/sphere_hit.hpp"
@@ -53,24 +61,35 @@ class PointIndexSpheres : public PointSetBase<PointIndexSpheres<PointArray>> {
   using Tree = ::openvdb::tools::PointIndexTree;
 
   PointIndexSpheres(const ::openvdb::tools::PointIndexGrid& grid, const PointArray& points,
-                    PointRadii radii)
+                    PointRadii radii, PointLookup lookup = PointLookup::automatic)
       : tree_(grid.tree()), points_(points), radii_(radii) {
     if (!this->take_map(grid)) return;
     this->error_ = read_points();
-    if (this->error_ != PointSetError::none) return;
+    if (this->error_ != PointSetError::none || !this->take_reach()) return;
+    if (lookup != PointLookup::grid_buckets) {
+      std::vector<points::CellBox> boxes;
+      this->error_ = cell_boxes(boxes);
+      if (this->error_ != PointSetError::none || this->take_ball_lists(boxes, lookup)) return;
+    }
     this->reach_tree_.topologyUnion(tree_);
-    this->finish_reach();
+    this->grow_reach_tree();
   }
 
-  /// One query's view of the buckets (point_hits.hpp): an unregistered ValueAccessor of its
-  /// own caches the last leaf, so that the cells of a step, mostly in one leaf, cost one
-  /// descent of the tree.
+  /// One query's view of the buckets (point_hits.hpp). With grid buckets, an unregistered
+  /// ValueAccessor of its own caches the last leaf, so that the cells of a step, mostly in one
+  /// leaf, cost one descent of the tree; with ball lists, the lists' cursor, which tests a ball
+  /// at the first cell of the walk that lists it.
   class Cursor {
    public:
-    explicit Cursor(const PointIndexSpheres& spheres) : spheres_(spheres), accessor_(spheres.tree_) {}
-    /// Each point of voxel `cell` as (its index, its ball); false when f stopped.
+    explicit Cursor(const PointIndexSpheres& spheres) : spheres_(spheres), accessor_(spheres.tree_) {
+      if (spheres.lists()) lists_.emplace(*spheres.lists());
+    }
+    /// Each point of voxel `cell` as (its index, its ball), or with ball lists each ball that
+    /// reaches `cell` and not the cell asked before; false when f stopped.
     template <class F>
     bool for_each_point(const Index3& cell, F&& f) {
+      if (lists_)
+        return lists_->for_each_new(cell, [&](std::uint64_t n) { return f(n, spheres_.ball(n)); });
       return spheres_.for_each_point_of(accessor_.probeConstLeaf(::openvdb::Coord(cell[0], cell[1], cell[2])),
                                         cell, f);
     }
@@ -78,6 +97,7 @@ class PointIndexSpheres : public PointSetBase<PointIndexSpheres<PointArray>> {
    private:
     const PointIndexSpheres& spheres_;
     ::openvdb::tree::ValueAccessor<const Tree, /*IsSafe=*/false> accessor_;
+    std::optional<BallListTree::Cursor> lists_;
   };
   Cursor cursor() const { return Cursor(*this); }
 
@@ -152,6 +172,29 @@ class PointIndexSpheres : public PointSetBase<PointIndexSpheres<PointArray>> {
             this->displacement_ = std::max<std::int64_t>(this->displacement_, std::llabs(cell.index - ijk[a]));
           }
         }
+      }
+    }
+    return PointSetError::none;
+  }
+
+  // Each point's cell box (ball_lists.hpp): on each axis, the exact cells of c_a - r and
+  // c_a + r, the positions o + t d of the world line o = c_a, d = r at t = -1 and 1. A
+  // position beyond int32 clamps to int32's end on its side: no cell lies beyond.
+  PointSetError cell_boxes(std::vector<points::CellBox>& boxes) const {
+    const std::size_t count = points_.size();
+    const double h = index_offset(Convention::cell);
+    exact::PathCounts counts;
+    boxes.resize(count);
+    for (std::size_t n = 0; n < count; ++n) {
+      const points::Sphere b = ball(n);
+      for (int a = 0; a < 3; ++a) {
+        const double scale = this->map_.scale()[a];
+        const world::WorldAxis axis = world::WorldAxis::of(b.center[a], b.radius, this->map_.translation()[a], scale);
+        const double lower_end = scale > 0 ? -1 : 1;  // the time of the end with the lower index
+        const exact::Located lo = world::locate(axis, lower_end, h, counts);
+        const exact::Located hi = world::locate(axis, -lower_end, h, counts);
+        boxes[n].lo[a] = lo.in_range ? static_cast<std::int32_t>(lo.index) : std::numeric_limits<std::int32_t>::min();
+        boxes[n].hi[a] = hi.in_range ? static_cast<std::int32_t>(hi.index) : std::numeric_limits<std::int32_t>::max();
       }
     }
     return PointSetError::none;

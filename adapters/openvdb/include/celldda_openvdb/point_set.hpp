@@ -1,8 +1,9 @@
 // What the two point adapters (point_index_hits.hpp for a PointIndexGrid and the user's point
 // array, point_data_hits.hpp for a PointDataGrid) share: the reasons a point set is refused,
 // the radius domain, and the reach tree (celldda/points/grown_cells.hpp's Claim 1: every cell
-// within the reach of a nonempty bucket, so the walk visits exactly those) with the state and
-// accessors around it (PointSetBase).
+// within the reach of a nonempty bucket, so the walk visits exactly those; or, with ball lists,
+// celldda/points/ball_lists.hpp's listing cells) with the state and accessors around it
+// (PointSetBase).
 #pragma once
 
 #include <algorithm>
@@ -11,14 +12,17 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/Morphology.h>
 
+#include "celldda/points/ball_lists.hpp"
 #include "celldda/points/grown_cells.hpp"
 #include "celldda/points/point_hits.hpp"
 #include "celldda/points/sphere_hit.hpp"
 #include "celldda/world/axis_map.hpp"
+#include "celldda_openvdb/ball_list_tree.hpp"
 #include "celldda_openvdb/tree_view.hpp"
 #include "celldda_openvdb/world.hpp"
 
@@ -37,7 +41,18 @@ enum class PointSetError : std::uint8_t {
   no_positions,          ///< a PointDataGrid without a "P" attribute of Vec3f
   no_radius_attribute,   ///< the radius attribute named is absent or not of float
   position_too_fine,     ///< a point's exact position has bits below 2^-112 (sphere_hit.hpp)
+  too_many_listings,     ///< ball lists asked for, but they need over 2^32 slots
 };
+
+/// How a point adapter finds the balls near a ray (the adapters' header comments say more).
+enum class PointLookup : std::uint8_t {
+  automatic,     ///< ball_lists while they hold at most 27 listings a point, else grid_buckets
+  ball_lists,    ///< each cell lists the balls that reach it (celldda/points/ball_lists.hpp)
+  grid_buckets,  ///< the grid's buckets and the grown walk (celldda/points/grown_cells.hpp)
+};
+
+/// The automatic lookup's limit: listings a point on average (a box of 3 x 3 x 3 cells).
+inline constexpr double max_listings_per_point = 27;
 
 /// The reason in words.
 constexpr const char* describe(PointSetError error) {
@@ -56,6 +71,7 @@ constexpr const char* describe(PointSetError error) {
     case PointSetError::no_radius_attribute: return "the radius attribute is absent or not of float";
     case PointSetError::position_too_fine:
       return "a point's exact position has bits below 2^-112 (an offset too small for the voxel size)";
+    case PointSetError::too_many_listings: return "the ball lists would need over 2^32 slots";
   }
   return "unknown";
 }
@@ -90,10 +106,17 @@ class PointSetBase {
   const std::array<std::int64_t, 3>& reach() const { return reach_; }
   /// The bytes the reach tree holds (OpenVDB's memUsage), beyond the grid's own.
   std::size_t reach_tree_bytes() const { return static_cast<std::size_t>(reach_tree_.memUsage()); }
+  /// The lookup the queries use: ball_lists or grid_buckets.
+  PointLookup lookup() const { return lists_ ? PointLookup::ball_lists : PointLookup::grid_buckets; }
+  /// The ball lists, when the lookup is ball_lists (else null).
+  const BallListTree* lists() const { return lists_ ? &*lists_ : nullptr; }
+  /// The bytes of what the set-up built beyond the grid: the reach tree and the ball lists.
+  std::size_t index_bytes() const { return reach_tree_bytes() + (lists_ ? lists_->bytes() : 0); }
 
-  /// What the point queries walk (valid while the adapter lives; error() must be none).
+  /// What the point queries walk (valid while the adapter lives; error() must be none): the
+  /// reach tree with Claim 1's reach, or, for ball lists, their cells with a reach of zero.
   points::PointScene<ReachView, Derived> scene() const {
-    return {*reach_view_, static_cast<const Derived&>(*this), map_, reach_};
+    return {*reach_view_, static_cast<const Derived&>(*this), map_, walk_reach_};
   }
 
  protected:
@@ -114,15 +137,48 @@ class PointSetBase {
     return true;
   }
 
-  /// The reach from max_radius_ and displacement_, then the reach tree (its nonempty buckets
-  /// on entry) dilated to it; false, with the refusal, when the reach is too large.
-  bool finish_reach() {
-    if (!points::reach_of(max_radius_, map_, displacement_, reach_)) {
-      error_ = PointSetError::reach_too_large;
-      return false;
-    }
+  /// The reach from max_radius_ and displacement_; false, with the refusal, when it is too
+  /// large.
+  bool take_reach() {
+    if (points::reach_of(max_radius_, map_, displacement_, reach_)) return true;
+    error_ = PointSetError::reach_too_large;
+    return false;
+  }
+
+  /// The reach tree (its nonempty buckets on entry) dilated to the reach, walked with it.
+  void grow_reach_tree() {
     dilate_to_reach(reach_tree_, reach_);
     reach_view_.emplace(reach_tree_);  // after the dilation: the view reads its bounds once
+    walk_reach_ = reach_;
+  }
+
+  /// For `lookup` ball_lists, or automatic within max_listings_per_point: the lists of balls
+  /// 0 .. boxes.size() - 1 and their cells as the reach tree, walked with a reach of zero.
+  /// True when it built them or refused (ball_lists asked for but over BallListTree::max_slots,
+  /// or over ListedBall::max_id balls); false when the grid's buckets are to be used.
+  bool take_ball_lists(const std::vector<points::CellBox>& boxes, PointLookup lookup) {
+    const bool fit = boxes.size() <= points::ListedBall::max_id &&
+                     BallListTree::slots_needed(boxes) <= BallListTree::max_slots;
+    if (lookup == PointLookup::ball_lists && !fit) {
+      error_ = PointSetError::too_many_listings;
+      return true;
+    }
+    double listings = 0;
+    for (const points::CellBox& box : boxes) listings += box.cells();
+    if (lookup != PointLookup::ball_lists &&
+        !(fit && listings <= max_listings_per_point * static_cast<double>(boxes.size())))
+      return false;
+    lists_.emplace(boxes);
+    reach_tree_.topologyUnion(lists_->tree());
+    reach_view_.emplace(reach_tree_);
+    walk_reach_ = {0, 0, 0};
+    return true;
+  }
+
+  /// take_reach, then grow_reach_tree.
+  bool finish_reach() {
+    if (!take_reach()) return false;
+    grow_reach_tree();
     return true;
   }
 
@@ -134,6 +190,8 @@ class PointSetBase {
   double max_radius_ = 0;
   std::int64_t displacement_ = 0;
   std::array<std::int64_t, 3> reach_{};
+  std::array<std::int64_t, 3> walk_reach_{};  // the scene's: reach_, or zero for ball lists
+  std::optional<BallListTree> lists_;
 };
 
 }  // namespace celldda::vdb

@@ -1,0 +1,120 @@
+// The cells' ball lists of celldda/points/ball_lists.hpp, stored in an OpenVDB tree: each
+// listing cell is an active voxel whose value v says where its list lies in one array of
+// listings, `count` at [v - 1] and the listings at [v, v + count). Built once from the balls'
+// cell boxes; read-only afterwards, so any number of cursors may read it at once.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include <openvdb/openvdb.h>
+
+#include "celldda/points/ball_lists.hpp"
+#include "celldda/ray.hpp"
+
+namespace celldda::vdb {
+
+class BallListTree {
+ public:
+  using Tree = ::openvdb::UInt32Tree;
+
+  /// The most slots (listings and one count a cell) the tree's 32-bit values address.
+  static constexpr std::uint64_t max_slots = 0xFFFFFFFFu;
+
+  /// The slots that `boxes` need: one a listing and one a listing cell, at most. Saturates at
+  /// max_slots + 1.
+  static std::uint64_t slots_needed(const std::vector<points::CellBox>& boxes) {
+    double slots = 0;
+    for (const points::CellBox& box : boxes) {
+      slots += 2 * box.cells();  // at most one count for each listing
+      if (slots > static_cast<double>(max_slots)) return max_slots + 1;
+    }
+    return static_cast<std::uint64_t>(slots);
+  }
+
+  /// Lists ball n (of ids 0 .. boxes.size() - 1, at most ListedBall::max_id) in every cell of
+  /// boxes[n]. slots_needed(boxes) must be at most max_slots.
+  explicit BallListTree(const std::vector<points::CellBox>& boxes) {
+    ::openvdb::tree::ValueAccessor<Tree> accessor(tree_);
+    for_each_listing(boxes, [&](std::uint64_t, const points::CellBox&, const ::openvdb::Coord& ijk) {
+      accessor.setValueOn(ijk, accessor.getValue(ijk) + 1);  // the counts
+    });
+    listings_.reserve(static_cast<std::size_t>(listing_count(boxes) + tree_.activeVoxelCount()));
+    for (auto value = tree_.beginValueOn(); value; ++value) {  // each value: its list's end
+      const std::uint32_t count = *value;
+      listings_.push_back(count);
+      listings_.resize(listings_.size() + count);
+      value.setValue(static_cast<std::uint32_t>(listings_.size()));
+    }
+    for_each_listing(boxes, [&](std::uint64_t n, const points::CellBox& box, const ::openvdb::Coord& ijk) {
+      const std::uint32_t at = accessor.getValue(ijk) - 1;  // filled from the end down
+      listings_[at] = points::ListedBall::of(n, box, Index3{ijk[0], ijk[1], ijk[2]}).bits;
+      accessor.setValue(ijk, at);
+    });
+  }
+
+  BallListTree(const BallListTree&) = delete;
+  BallListTree& operator=(const BallListTree&) = delete;
+
+  /// The listing cells as active voxels.
+  const Tree& tree() const { return tree_; }
+  /// The bytes held: the tree (OpenVDB's memUsage) and the listings.
+  std::size_t bytes() const {
+    return static_cast<std::size_t>(tree_.memUsage()) + listings_.capacity() * sizeof(std::uint64_t);
+  }
+
+  /// One walk's reader: call for_each_new once for each reported cell, in the walk's order.
+  class Cursor {
+   public:
+    explicit Cursor(const BallListTree& lists) : lists_(lists), accessor_(lists.tree_) {}
+
+    /// f(id) for each ball listed in `cell` and not in the cell this cursor was called with
+    /// before (ball_lists.hpp's Claim B); false when f returned false.
+    template <class F>
+    bool for_each_new(const Index3& cell, F&& f) {
+      const std::uint64_t arrival = points::arrival_of(has_previous_, previous_, cell);
+      has_previous_ = true;
+      previous_ = cell;
+      const std::uint32_t begin = accessor_.getValue(::openvdb::Coord(cell[0], cell[1], cell[2]));
+      if (begin == 0) return true;  // not a listing cell
+      const std::uint64_t* listing = lists_.listings_.data() + begin;
+      const std::uint64_t* const end = listing + listing[-1];
+      for (; listing != end; ++listing) {
+        const points::ListedBall ball{*listing};
+        if (!ball.listed_at(arrival) && !f(ball.id())) return false;
+      }
+      return true;
+    }
+
+   private:
+    const BallListTree& lists_;
+    ::openvdb::tree::ValueAccessor<const Tree, /*IsSafe=*/false> accessor_;
+    bool has_previous_ = false;
+    Index3 previous_{};
+  };
+
+ private:
+  static std::uint64_t listing_count(const std::vector<points::CellBox>& boxes) {
+    std::uint64_t count = 0;
+    for (const points::CellBox& box : boxes) count += static_cast<std::uint64_t>(box.cells());
+    return count;
+  }
+
+  template <class F>
+  static void for_each_listing(const std::vector<points::CellBox>& boxes, F&& f) {
+    for (std::uint64_t n = 0; n < boxes.size(); ++n) {
+      const points::CellBox& box = boxes[n];
+      for (std::int64_t i = box.lo[0]; i <= box.hi[0]; ++i)
+        for (std::int64_t j = box.lo[1]; j <= box.hi[1]; ++j)
+          for (std::int64_t k = box.lo[2]; k <= box.hi[2]; ++k)
+            f(n, box, ::openvdb::Coord(static_cast<std::int32_t>(i), static_cast<std::int32_t>(j),
+                                       static_cast<std::int32_t>(k)));
+    }
+  }
+
+  Tree tree_;
+  std::vector<std::uint64_t> listings_;
+};
+
+}  // namespace celldda::vdb
