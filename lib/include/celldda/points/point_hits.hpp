@@ -6,7 +6,8 @@
 // A point scene is what a grid adapter builds once (celldda_openvdb/point_hits.hpp for
 // OpenVDB's PointIndexGrid):
 //   - a reach view: a tree view (tree/tree_view.hpp) whose active voxels include every cell
-//     within `reach` of a nonempty bucket;
+//     within `reach` of a nonempty bucket (for ball lists, ball_lists.hpp, a reach of zero
+//     and the listing cells);
 //   - buckets B with a cursor, `B::cursor() const`, returning an object (or a const reference
 //     to one) with
 //       template <class F> bool for_each_point(const Index3& cell, F&& f);
@@ -138,11 +139,14 @@ PointQueryStatus walk(const PointScene<ReachView, Buckets>& scene, const Ray<dou
     ++status.cells_looked_into;
     return cursor.for_each_point(cell, test_ball);
   };
+  // A reach of zero (ball lists): N(c) minus N(p) is c itself, the walk's cells being distinct.
+  const bool reach_zero = scene.reach == std::array<std::int64_t, 3>{0, 0, 0};
   const tree::QueryResult result = tree::for_each_active(
       scene.reach_view, scene.map, ray, Convention::cell, tree::Tiles::expanded,
       [&](const tree::ActiveEntry<double>& entry) {
         if (!before_cell(entry.t_enter)) return false;
-        const bool go_on = look_into_new_cells(entry.ijk, has_previous, previous, scene.reach, look);
+        const bool go_on = reach_zero ? look(entry.ijk)
+                                      : look_into_new_cells(entry.ijk, has_previous, previous, scene.reach, look);
         has_previous = true;
         previous = entry.ijk;
         return go_on;
