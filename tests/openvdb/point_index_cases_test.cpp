@@ -143,6 +143,22 @@ TEST_P(PointIndexCases, SinksStopAndAnyHitStopsAtTheFirstFound) {
   EXPECT_FALSE(any_status.stopped);
 }
 
+TEST_P(PointIndexCases, APointTheGridDoesNotHoldIsNeverHit) {
+  Fixture f({{1, 0, 0}, {2, 0, 0}}, PointRadii{0.25}, GetParam());
+  PointList more = f.points;  // the grid holds indices 0 and 1 only
+  more.positions.emplace_back(3, 0, 0);
+  const PointIndexSpheres<PointList> spheres(*f.grid, more, PointRadii{0.25}, GetParam());
+  ASSERT_EQ(spheres.error(), PointSetError::none);
+  std::vector<std::uint64_t> all;
+  ASSERT_TRUE(points::for_each_hit(spheres.scene(), Ray<double>{{0, 0, 0}, {1, 0, 0}, 0, 10},
+                                   [&](const points::PointHit& h) {
+                                     all.push_back(h.id);
+                                     return true;
+                                   })
+                  .ok());
+  EXPECT_EQ(all, (std::vector<std::uint64_t>{0, 1}));
+}
+
 TEST_P(PointIndexCases, AnEmptySetHasNoHits) {
   Fixture f({}, PointRadii{1}, GetParam());
   ASSERT_EQ(f.spheres->error(), PointSetError::none);

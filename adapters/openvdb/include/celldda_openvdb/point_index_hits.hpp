@@ -66,11 +66,7 @@ class PointIndexSpheres : public PointSetBase<PointIndexSpheres<PointArray>> {
     if (!this->take_map(grid)) return;
     this->error_ = read_points();
     if (this->error_ != PointSetError::none || !this->take_reach()) return;
-    if (lookup != PointLookup::grid_buckets) {
-      std::vector<points::CellBox> boxes;
-      this->error_ = cell_boxes(boxes);
-      if (this->error_ != PointSetError::none || this->take_ball_lists(boxes, lookup)) return;
-    }
+    if (lookup != PointLookup::grid_buckets && this->take_ball_lists(cell_boxes(), lookup)) return;
     this->reach_tree_.topologyUnion(tree_);
     this->grow_reach_tree();
   }
@@ -177,27 +173,30 @@ class PointIndexSpheres : public PointSetBase<PointIndexSpheres<PointArray>> {
     return PointSetError::none;
   }
 
-  // Each point's cell box (ball_lists.hpp): on each axis, the exact cells of c_a - r and
-  // c_a + r, the positions o + t d of the world line o = c_a, d = r at t = -1 and 1. A
-  // position beyond int32 clamps to int32's end on its side: no cell lies beyond.
-  PointSetError cell_boxes(std::vector<points::CellBox>& boxes) const {
-    const std::size_t count = points_.size();
+  // The cell box (ball_lists.hpp) of each point the grid holds, by index, and an empty box for
+  // a point of the array it does not hold (the buckets would never find it either). On each
+  // axis the exact cells of c_a - r and c_a + r: the positions o + t d of the world line
+  // o = c_a, d = r at t = -1 and 1. A position beyond int32 clamps to int32's end on its side:
+  // no cell lies beyond.
+  std::vector<points::CellBox> cell_boxes() const {
+    std::vector<points::CellBox> boxes(points_.size(), points::CellBox{{0, 0, 0}, {-1, -1, -1}});
     const double h = index_offset(Convention::cell);
     exact::PathCounts counts;
-    boxes.resize(count);
-    for (std::size_t n = 0; n < count; ++n) {
-      const points::Sphere b = ball(n);
-      for (int a = 0; a < 3; ++a) {
-        const double scale = this->map_.scale()[a];
-        const world::WorldAxis axis = world::WorldAxis::of(b.center[a], b.radius, this->map_.translation()[a], scale);
-        const double lower_end = scale > 0 ? -1 : 1;  // the time of the end with the lower index
-        const exact::Located lo = world::locate(axis, lower_end, h, counts);
-        const exact::Located hi = world::locate(axis, -lower_end, h, counts);
-        boxes[n].lo[a] = lo.in_range ? static_cast<std::int32_t>(lo.index) : std::numeric_limits<std::int32_t>::min();
-        boxes[n].hi[a] = hi.in_range ? static_cast<std::int32_t>(hi.index) : std::numeric_limits<std::int32_t>::max();
+    for (auto leaf = tree_.cbeginLeaf(); leaf; ++leaf)
+      for (const std::uint32_t n : leaf->indices()) {  // checked below the array's size
+        const points::Sphere b = ball(n);
+        for (int a = 0; a < 3; ++a) {
+          const double scale = this->map_.scale()[a];
+          const world::WorldAxis axis =
+              world::WorldAxis::of(b.center[a], b.radius, this->map_.translation()[a], scale);
+          const double lower_end = scale > 0 ? -1 : 1;  // the time of the end with the lower index
+          const exact::Located lo = world::locate(axis, lower_end, h, counts);
+          const exact::Located hi = world::locate(axis, -lower_end, h, counts);
+          boxes[n].lo[a] = lo.in_range ? static_cast<std::int32_t>(lo.index) : std::numeric_limits<std::int32_t>::min();
+          boxes[n].hi[a] = hi.in_range ? static_cast<std::int32_t>(hi.index) : std::numeric_limits<std::int32_t>::max();
+        }
       }
-    }
-    return PointSetError::none;
+    return boxes;
   }
 
   const Tree& tree_;
