@@ -1,7 +1,9 @@
 // The cells' ball lists of celldda/points/ball_lists.hpp, stored in an OpenVDB tree: each
 // listing cell is an active voxel whose value v says where its list lies in one array of
 // listings, `count` at [v - 1] and the listings at [v, v + count). Built once from the balls'
-// cell boxes; read-only afterwards, so any number of cursors may read it at once.
+// cell boxes, in the order given (the tree is filled through one accessor, so an order that
+// keeps neighbours together, such as a grid's, builds it faster); read-only afterwards, so any
+// number of cursors may read it at once.
 #pragma once
 
 #include <cstddef>
@@ -22,34 +24,34 @@ class BallListTree {
   /// The most slots (listings and one count a cell) the tree's 32-bit values address.
   static constexpr std::uint64_t max_slots = 0xFFFFFFFFu;
 
-  /// The slots that `boxes` need: one a listing and one a listing cell, at most. Saturates at
+  /// The slots that `balls` need: one a listing and one a listing cell, at most. Saturates at
   /// max_slots + 1.
-  static std::uint64_t slots_needed(const std::vector<points::CellBox>& boxes) {
+  static std::uint64_t slots_needed(const std::vector<points::BallBox>& balls) {
     double slots = 0;
-    for (const points::CellBox& box : boxes) {
-      slots += 2 * box.cells();  // at most one count for each listing
+    for (const points::BallBox& ball : balls) {
+      slots += 2 * ball.box.cells();  // at most one count for each listing
       if (slots > static_cast<double>(max_slots)) return max_slots + 1;
     }
     return static_cast<std::uint64_t>(slots);
   }
 
-  /// Lists ball n (of ids 0 .. boxes.size() - 1, at most ListedBall::max_id) in every cell of
-  /// boxes[n]. slots_needed(boxes) must be at most max_slots.
-  explicit BallListTree(const std::vector<points::CellBox>& boxes) {
+  /// Lists each ball (its id at most ListedBall::max_id) in every cell of its box.
+  /// slots_needed(balls) must be at most max_slots.
+  explicit BallListTree(const std::vector<points::BallBox>& balls) {
     ::openvdb::tree::ValueAccessor<Tree> accessor(tree_);
-    for_each_listing(boxes, [&](std::uint64_t, const points::CellBox&, const ::openvdb::Coord& ijk) {
+    for_each_listing(balls, [&](const points::BallBox&, const ::openvdb::Coord& ijk) {
       accessor.setValueOn(ijk, accessor.getValue(ijk) + 1);  // the counts
     });
-    listings_.reserve(static_cast<std::size_t>(listing_count(boxes) + tree_.activeVoxelCount()));
+    listings_.reserve(static_cast<std::size_t>(listing_count(balls) + tree_.activeVoxelCount()));
     for (auto value = tree_.beginValueOn(); value; ++value) {  // each value: its list's end
       const std::uint32_t count = *value;
       listings_.push_back(count);
       listings_.resize(listings_.size() + count);
       value.setValue(static_cast<std::uint32_t>(listings_.size()));
     }
-    for_each_listing(boxes, [&](std::uint64_t n, const points::CellBox& box, const ::openvdb::Coord& ijk) {
+    for_each_listing(balls, [&](const points::BallBox& ball, const ::openvdb::Coord& ijk) {
       const std::uint32_t at = accessor.getValue(ijk) - 1;  // filled from the end down
-      listings_[at] = points::ListedBall::of(n, box, Index3{ijk[0], ijk[1], ijk[2]}).bits;
+      listings_[at] = points::ListedBall::of(ball.id, ball.box, Index3{ijk[0], ijk[1], ijk[2]}).bits;
       accessor.setValue(ijk, at);
     });
   }
@@ -95,21 +97,21 @@ class BallListTree {
   };
 
  private:
-  static std::uint64_t listing_count(const std::vector<points::CellBox>& boxes) {
+  static std::uint64_t listing_count(const std::vector<points::BallBox>& balls) {
     std::uint64_t count = 0;
-    for (const points::CellBox& box : boxes) count += static_cast<std::uint64_t>(box.cells());
+    for (const points::BallBox& ball : balls) count += static_cast<std::uint64_t>(ball.box.cells());
     return count;
   }
 
   template <class F>
-  static void for_each_listing(const std::vector<points::CellBox>& boxes, F&& f) {
-    for (std::uint64_t n = 0; n < boxes.size(); ++n) {
-      const points::CellBox& box = boxes[n];
+  static void for_each_listing(const std::vector<points::BallBox>& balls, F&& f) {
+    for (const points::BallBox& ball : balls) {
+      const points::CellBox& box = ball.box;
       for (std::int64_t i = box.lo[0]; i <= box.hi[0]; ++i)
         for (std::int64_t j = box.lo[1]; j <= box.hi[1]; ++j)
           for (std::int64_t k = box.lo[2]; k <= box.hi[2]; ++k)
-            f(n, box, ::openvdb::Coord(static_cast<std::int32_t>(i), static_cast<std::int32_t>(j),
-                                       static_cast<std::int32_t>(k)));
+            f(ball, ::openvdb::Coord(static_cast<std::int32_t>(i), static_cast<std::int32_t>(j),
+                                     static_cast<std::int32_t>(k)));
     }
   }
 

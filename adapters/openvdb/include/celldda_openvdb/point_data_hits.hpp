@@ -172,10 +172,10 @@ class PointDataSpheres : public PointSetBase<PointDataSpheres> {
   }
 
   // Copies every point into stored_ and returns the cell boxes of their balls, by id.
-  std::vector<points::CellBox> store_points() {
-    std::vector<points::CellBox> boxes;
+  std::vector<points::BallBox> store_points() {
+    std::vector<points::BallBox> balls;
     stored_.reserve(point_count_);
-    boxes.reserve(point_count_);
+    balls.reserve(point_count_);
     for (const BoundLeaf& bound : leaves_) {
       ::openvdb::Index begin = 0;
       for (::openvdb::Index offset = 0; offset < Leaf::SIZE; ++offset) {
@@ -185,13 +185,14 @@ class PointDataSpheres : public PointSetBase<PointDataSpheres> {
           const ::openvdb::Vec3f w = bound.positions.get(i);
           const float radius = bound.radii ? bound.radii->get(i) : 0.0f;
           stored_.push_back(StoredPoint{{ijk[0], ijk[1], ijk[2]}, {w[0], w[1], w[2]}, radius});
-          boxes.push_back(points::grid_point_cell_box(map_, stored_.back().voxel, stored_.back().offset,
-                                                      bound.radii ? static_cast<double>(radius) : radii_.uniform));
+          balls.push_back({bound.first_id + i,
+                           points::grid_point_cell_box(map_, stored_.back().voxel, stored_.back().offset,
+                                                       bound.radii ? static_cast<double>(radius) : radii_.uniform)});
         }
         begin = end;
       }
     }
-    return boxes;
+    return balls;
   }
 
   template <class F>

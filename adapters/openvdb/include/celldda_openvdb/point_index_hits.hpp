@@ -173,18 +173,19 @@ class PointIndexSpheres : public PointSetBase<PointIndexSpheres<PointArray>> {
     return PointSetError::none;
   }
 
-  // The cell box (ball_lists.hpp) of each point the grid holds, by index, and an empty box for
-  // a point of the array it does not hold (the buckets would never find it either). On each
-  // axis the exact cells of c_a - r and c_a + r: the positions o + t d of the world line
-  // o = c_a, d = r at t = -1 and 1. A position beyond int32 clamps to int32's end on its side:
-  // no cell lies beyond.
-  std::vector<points::CellBox> cell_boxes() const {
-    std::vector<points::CellBox> boxes(points_.size(), points::CellBox{{0, 0, 0}, {-1, -1, -1}});
+  // The cell box (ball_lists.hpp) of each point the grid holds, in the grid's order (the
+  // lists build faster so); a point of the array it does not hold is never found, as by the
+  // buckets. On each axis the exact cells of c_a - r and c_a + r: the positions o + t d of the
+  // world line o = c_a, d = r at t = -1 and 1. A position beyond int32 clamps to int32's end
+  // on its side: no cell lies beyond.
+  std::vector<points::BallBox> cell_boxes() const {
+    std::vector<points::BallBox> balls;
     const double h = index_offset(Convention::cell);
     exact::PathCounts counts;
     for (auto leaf = tree_.cbeginLeaf(); leaf; ++leaf)
-      for (const std::uint32_t n : leaf->indices()) {  // checked below the array's size
+      for (const std::uint32_t n : leaf->indices()) {  // read_points checked them in the array
         const points::Sphere b = ball(n);
+        points::BallBox listed{n, {}};
         for (int a = 0; a < 3; ++a) {
           const double scale = this->map_.scale()[a];
           const world::WorldAxis axis =
@@ -192,11 +193,12 @@ class PointIndexSpheres : public PointSetBase<PointIndexSpheres<PointArray>> {
           const double lower_end = scale > 0 ? -1 : 1;  // the time of the end with the lower index
           const exact::Located lo = world::locate(axis, lower_end, h, counts);
           const exact::Located hi = world::locate(axis, -lower_end, h, counts);
-          boxes[n].lo[a] = lo.in_range ? static_cast<std::int32_t>(lo.index) : std::numeric_limits<std::int32_t>::min();
-          boxes[n].hi[a] = hi.in_range ? static_cast<std::int32_t>(hi.index) : std::numeric_limits<std::int32_t>::max();
+          listed.box.lo[a] = lo.in_range ? static_cast<std::int32_t>(lo.index) : std::numeric_limits<std::int32_t>::min();
+          listed.box.hi[a] = hi.in_range ? static_cast<std::int32_t>(hi.index) : std::numeric_limits<std::int32_t>::max();
         }
+        balls.push_back(listed);
       }
-    return boxes;
+    return balls;
   }
 
   const Tree& tree_;

@@ -152,23 +152,25 @@ class PointSetBase {
     walk_reach_ = reach_;
   }
 
-  /// For `lookup` ball_lists, or automatic within max_listings_per_point: the lists of balls
-  /// 0 .. boxes.size() - 1 and their cells as the reach tree, walked with a reach of zero.
-  /// True when it built them or refused (ball_lists asked for but over BallListTree::max_slots,
-  /// or over ListedBall::max_id balls); false when the grid's buckets are to be used.
-  bool take_ball_lists(const std::vector<points::CellBox>& boxes, PointLookup lookup) {
-    const bool fit = boxes.size() <= points::ListedBall::max_id &&
-                     BallListTree::slots_needed(boxes) <= BallListTree::max_slots;
+  /// For `lookup` ball_lists, or automatic within max_listings_per_point: the lists of `balls`
+  /// and their cells as the reach tree, walked with a reach of zero. True when it built them or
+  /// refused (ball_lists asked for but over BallListTree::max_slots, or an id over
+  /// ListedBall::max_id); false when the grid's buckets are to be used.
+  bool take_ball_lists(const std::vector<points::BallBox>& balls, PointLookup lookup) {
+    bool fit = BallListTree::slots_needed(balls) <= BallListTree::max_slots;
+    double listings = 0;
+    for (const points::BallBox& ball : balls) {
+      listings += ball.box.cells();
+      fit = fit && ball.id <= points::ListedBall::max_id;
+    }
     if (lookup == PointLookup::ball_lists && !fit) {
       error_ = PointSetError::too_many_listings;
       return true;
     }
-    double listings = 0;
-    for (const points::CellBox& box : boxes) listings += box.cells();
     if (lookup != PointLookup::ball_lists &&
-        !(fit && listings <= max_listings_per_point * static_cast<double>(boxes.size())))
+        !(fit && listings <= max_listings_per_point * static_cast<double>(balls.size())))
       return false;
-    lists_.emplace(boxes);
+    lists_.emplace(balls);
     reach_tree_.topologyUnion(lists_->tree());
     reach_view_.emplace(reach_tree_);
     walk_reach_ = {0, 0, 0};

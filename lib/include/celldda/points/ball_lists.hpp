@@ -54,6 +54,12 @@ struct CellBox {
   }
 };
 
+/// What ball lists are built from: a ball's index and its cell box.
+struct BallBox {
+  std::uint64_t id = 0;
+  CellBox box;
+};
+
 /// One ball in one cell's list: the ball's index and its spill, the six bits that say on which
 /// faces of the cell its box reaches beyond the cell (bit 2a: below on axis a, bit 2a + 1:
 /// above).
