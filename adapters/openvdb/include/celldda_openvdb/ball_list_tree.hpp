@@ -17,6 +17,7 @@
 
 namespace celldda::vdb {
 
+/// The ball lists of a set of balls (see the header comment): which balls reach each cell.
 class BallListTree {
  public:
   using Tree = ::openvdb::UInt32Tree;
