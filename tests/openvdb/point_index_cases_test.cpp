@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <optional>
+#include <ostream>
 #include <vector>
 
 #include <openvdb/openvdb.h>
@@ -17,6 +18,12 @@
 #include "celldda_oracle_points/sphere_reference.hpp"
 
 namespace celldda::vdb {
+
+// How gtest names a case's lookup in ctest's test names (found by argument-dependent lookup).
+static void PrintTo(PointLookup lookup, std::ostream* out) {
+  *out << (lookup == PointLookup::ball_lists ? "ball lists" : "grid buckets");
+}
+
 namespace {
 
 using testing::PointList;
