@@ -25,25 +25,25 @@ class BallListTree {
   /// The most slots (listings and one count a cell) the tree's 32-bit values address.
   static constexpr std::uint64_t max_slots = 0xFFFFFFFFu;
 
-  /// The slots that `balls` need: one a listing and one a listing cell, at most. Saturates at
-  /// max_slots + 1.
-  static std::uint64_t slots_needed(const std::vector<points::BallBox>& balls) {
-    double slots = 0;
-    for (const points::BallBox& ball : balls) {
-      slots += 2 * ball.box.cells();  // at most one count for each listing
-      if (slots > static_cast<double>(max_slots)) return max_slots + 1;
-    }
-    return static_cast<std::uint64_t>(slots);
+  /// The listings of `balls`: the cells of all their boxes (a double: it may pass 2^64).
+  static double listing_count(const std::vector<points::BallBox>& balls) {
+    double count = 0;
+    for (const points::BallBox& ball : balls) count += ball.box.cells();
+    return count;
   }
 
-  /// Lists each ball (its id at most ListedBall::max_id) in every cell of its box.
-  /// slots_needed(balls) must be at most max_slots.
+  /// Whether `listings` listings fit: they need one slot each and one count for each listing
+  /// cell, at most as many as the listings.
+  static bool fits(double listings) { return 2 * listings <= static_cast<double>(max_slots); }
+
+  /// Lists each ball (its id at most ListedBall::max_id) in every cell of its box; `balls`
+  /// must fit (fits(listing_count(balls))).
   explicit BallListTree(const std::vector<points::BallBox>& balls) {
     ::openvdb::tree::ValueAccessor<Tree> accessor(tree_);
     for_each_listing(balls, [&](const points::BallBox&, const ::openvdb::Coord& ijk) {
       accessor.setValueOn(ijk, accessor.getValue(ijk) + 1);  // the counts
     });
-    listings_.reserve(static_cast<std::size_t>(listing_count(balls) + tree_.activeVoxelCount()));
+    listings_.reserve(static_cast<std::size_t>(listing_count(balls)) + tree_.activeVoxelCount());
     for (auto value = tree_.beginValueOn(); value; ++value) {  // each value: its list's end
       const std::uint32_t count = *value;
       listings_.push_back(count);
@@ -98,12 +98,6 @@ class BallListTree {
   };
 
  private:
-  static std::uint64_t listing_count(const std::vector<points::BallBox>& balls) {
-    std::uint64_t count = 0;
-    for (const points::BallBox& ball : balls) count += static_cast<std::uint64_t>(ball.box.cells());
-    return count;
-  }
-
   template <class F>
   static void for_each_listing(const std::vector<points::BallBox>& balls, F&& f) {
     for (const points::BallBox& ball : balls) {

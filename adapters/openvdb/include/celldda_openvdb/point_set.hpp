@@ -157,12 +157,9 @@ class PointSetBase {
   /// refused (ball_lists asked for but over BallListTree::max_slots, or an id over
   /// ListedBall::max_id); false when the grid's buckets are to be used.
   bool take_ball_lists(const std::vector<points::BallBox>& balls, PointLookup lookup) {
-    bool fit = BallListTree::slots_needed(balls) <= BallListTree::max_slots;
-    double listings = 0;
-    for (const points::BallBox& ball : balls) {
-      listings += ball.box.cells();
-      fit = fit && ball.id <= points::ListedBall::max_id;
-    }
+    const double listings = BallListTree::listing_count(balls);
+    bool fit = BallListTree::fits(listings);
+    for (const points::BallBox& ball : balls) fit = fit && ball.id <= points::ListedBall::max_id;
     if (lookup == PointLookup::ball_lists && !fit) {
       error_ = PointSetError::too_many_listings;
       return true;
