@@ -6,9 +6,12 @@
 // Implementations:
 //   celldda        celldda's exact first_hit and any_hit on a PointIndexGrid
 //                  (celldda_openvdb/point_index_hits.hpp), its automatic lookup (the ball
-//                  lists for these radii);
+//                  lists for these radii) and its automatic walk (flat: these scenes' boxes
+//                  are full of leaves);
+//   celldda-tree-walk  the same lists through the tree's hierarchy (PointWalk::tree): what
+//                  the flat walk gains;
 //   celldda-grid-buckets  the same through the grid's own buckets and the grown walk
-//                  (PointLookup::grid_buckets): what the ball lists gain;
+//                  (PointLookup::grid_buckets, automatic walk): what the ball lists gain;
 //   openvdb-recipe the seed's recipe built from OpenVDB parts as a user would: math::DDA on
 //                  the origin + (1/2, 1/2, 1/2) after Ray::clip to the grid's box, each voxel's
 //                  points through a ValueAccessor and getIndices, a double quadratic sphere test,
@@ -265,6 +268,15 @@ bool celldda_any_hit(const PointScene& scene, const Ray<double>& ray) {
   return points::any_hit(scene.spheres->scene(), ray).has_value();
 }
 
+std::int64_t celldda_tree_walk_first_hit(const PointScene& scene, const Ray<double>& ray) {
+  const std::optional<points::PointHit> hit = points::first_hit(scene.spheres->scene(vdb::PointWalk::tree), ray);
+  return hit ? static_cast<std::int64_t>(hit->id) : -1;
+}
+
+bool celldda_tree_walk_any_hit(const PointScene& scene, const Ray<double>& ray) {
+  return points::any_hit(scene.spheres->scene(vdb::PointWalk::tree), ray).has_value();
+}
+
 std::int64_t celldda_buckets_first_hit(const PointScene& scene, const Ray<double>& ray) {
   const std::optional<points::PointHit> hit = points::first_hit(scene.bucket_spheres->scene(), ray);
   return hit ? static_cast<std::int64_t>(hit->id) : -1;
@@ -304,6 +316,7 @@ struct Method {
 
 const Method methods[] = {
     {"celldda", "double", celldda_first_hit, celldda_any_hit, false, false},
+    {"celldda-tree-walk", "double", celldda_tree_walk_first_hit, celldda_tree_walk_any_hit, false, false},
     {"celldda-grid-buckets", "double", celldda_buckets_first_hit, celldda_buckets_any_hit, false, false},
     {"openvdb-recipe", "double", recipe_first_hit, recipe_any_hit, false, false},
     {"embree", "float", embree_first_hit, embree_any_hit, false, false},
@@ -374,7 +387,7 @@ void print_answers(const std::vector<std::unique_ptr<PointScene>>& scenes) {
         }
       }
       double bytes = 0, setup = 0;
-      if (std::strcmp(m.name, "celldda") == 0) {
+      if (std::strcmp(m.name, "celldda") == 0 || std::strcmp(m.name, "celldda-tree-walk") == 0) {
         bytes = static_cast<double>(scene->grid->memUsage() + scene->spheres->index_bytes());
         setup = scene->celldda_setup_seconds;
       } else if (std::strcmp(m.name, "celldda-grid-buckets") == 0) {

@@ -1,7 +1,8 @@
 // The hierarchical traversal's invariant (celldda/tree/tree_dda.hpp) on seeded random trees
 // held in sets: every query equals, bit for bit, what the flat exact traversal of the same ray
 // gives, filtered by the sets (active voxels, tiles, children): the active voxels (tiles
-// expanded and whole), the first active voxel, the spans and the nodes visited at every level.
+// expanded and whole), the first active voxel, the spans, the nodes visited at every level and
+// every cell of the active voxels' box (for_each_cell).
 // Trees with small blocks (so that rays cross many of them) and OpenVDB's sizes, near the
 // origin and near both ends of int32; both conventions, both precisions; early stops;
 // semi-infinite rays (OpenVDB #1710) over empty and tiled trees; rays on the faces of the
@@ -174,6 +175,30 @@ bool check_ray(const testing::SetTree<3>& tree, const Ray<T>& ray, const Ray<T>&
                 same_time(spans[i].t_exit, want_spans[i].t_exit))
         << what << " span " << i << ": got " << spans[i].t_enter << " " << spans[i].t_exit
         << ", want " << want_spans[i].t_enter << " " << want_spans[i].t_exit;
+
+  // Cells: the flat traversal's entries in the active voxels' box, which the ray passes in one
+  // run (each coordinate is monotone along it), entered and left at the box's faces.
+  std::vector<Entry<T>> cells;
+  tree::for_each_cell(tree, ray, convention, [&](const Entry<T>& e) {
+    cells.push_back(e);
+    return true;
+  });
+  std::vector<Entry<T>> want_cells;
+  Index3 active_lo{}, active_hi{};
+  if (tree.active_bounds(active_lo, active_hi))
+    for (const Entry<T>& e : flat.entries) {
+      bool in_box = true;
+      for (int a = 0; a < 3; ++a) in_box = in_box && active_lo[a] <= e.ijk[a] && e.ijk[a] <= active_hi[a];
+      if (in_box) want_cells.push_back(e);
+    }
+  EXPECT_EQ(cells.size(), want_cells.size()) << what << " cells";
+  for (std::size_t i = 0; i < std::min(cells.size(), want_cells.size()); ++i) {
+    const bool same = cells[i].ijk == want_cells[i].ijk && same_time(cells[i].t_enter, want_cells[i].t_enter) &&
+                      same_time(cells[i].t_exit, want_cells[i].t_exit);
+    EXPECT_TRUE(same) << what << " cell " << i << ": got " << testing::to_text<T>({cells[i]}) << "want "
+                      << testing::to_text<T>({want_cells[i]});
+    if (!same) break;  // the rest would repeat it
+  }
 
   // Nodes: per level, the flat traversal at that level's block size, where the walk reaches
   // (the parent is a child; at the top, inside the bounds).

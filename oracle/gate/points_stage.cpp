@@ -38,12 +38,16 @@ struct ScenePoints {
   void getPos(std::size_t n, openvdb::Vec3R& xyz) const { xyz = positions[n]; }
 };
 
-// Every set goes through both lookups (point_set.hpp), on the same rays.
+// Every set goes through both lookups (point_set.hpp), each through both walks, on the same
+// rays.
 constexpr vdb::PointLookup lookups[] = {vdb::PointLookup::grid_buckets, vdb::PointLookup::ball_lists};
+constexpr vdb::PointWalk walks[] = {vdb::PointWalk::tree, vdb::PointWalk::flat};
 
 const char* lookup_name(vdb::PointLookup lookup) {
   return lookup == vdb::PointLookup::ball_lists ? "ball lists" : "grid buckets";
 }
+
+const char* walk_name(vdb::PointWalk walk) { return walk == vdb::PointWalk::flat ? "flat" : "tree"; }
 
 struct RadiusSet {
   std::string name;
@@ -125,23 +129,26 @@ void run_point_data_sets(const PointsStageOptions& o, scenes::PointClusters& clu
     const vdb::PointDataRadii radii{set.uniform * voxel, set.per_point ? "pscale" : ""};
     const std::vector<oracle::points::Ball> balls =
         testing::point_data_reference_balls(*clusters.points, radii.uniform, radii.attribute);
-    const std::mt19937_64 set_random = random;  // the same rays through both lookups
+    const std::mt19937_64 set_random = random;  // the same rays through both lookups and walks
     for (const vdb::PointLookup lookup : lookups) {
       const vdb::PointDataSpheres spheres(*clusters.points, radii, lookup);
       if (spheres.error() != vdb::PointSetError::none) {
         result.setup_error = "PointDataGrid, " + set.name + ": " + vdb::describe(spheres.error());
         return;
       }
-      PointsRow row;
-      row.grid = "PointDataGrid";
-      row.radii = set.name;
-      row.lookup = lookup_name(lookup);
-      row.points = spheres.point_count();
-      const auto scene = spheres.scene();
-      row.reach = *std::max_element(scene.reach.begin(), scene.reach.end());
-      random = set_random;
-      check_rays(o, random, clusters.positions, scene, balls, row, result);
-      result.rows.push_back(row);
+      for (const vdb::PointWalk walk : walks) {
+        PointsRow row;
+        row.grid = "PointDataGrid";
+        row.radii = set.name;
+        row.lookup = lookup_name(lookup);
+        row.walk = walk_name(walk);
+        row.points = spheres.point_count();
+        const auto scene = spheres.scene(walk);
+        row.reach = *std::max_element(scene.reach.begin(), scene.reach.end());
+        random = set_random;
+        check_rays(o, random, clusters.positions, scene, balls, row, result);
+        result.rows.push_back(row);
+      }
     }
   }
 }
@@ -172,7 +179,7 @@ PointsStageResult run_points_stage(const PointsStageOptions& o) {
     if (sets[s].per_point)
       for (std::size_t n = 0; n < points.size(); ++n) radii.push_back(per_point_choices[random() % 6] * voxel);
     const vdb::PointRadii radius_source{sets[s].uniform * voxel, sets[s].per_point ? &radii : nullptr};
-    const std::mt19937_64 set_random = random;  // the same rays through both lookups
+    const std::mt19937_64 set_random = random;  // the same rays through both lookups and walks
     for (const vdb::PointLookup lookup : lookups) {
       const vdb::PointIndexSpheres<ScenePoints> spheres(*clusters.index, points, radius_source, lookup);
       if (spheres.error() != vdb::PointSetError::none) {
@@ -181,16 +188,20 @@ PointsStageResult run_points_stage(const PointsStageOptions& o) {
       }
       std::vector<points::Sphere> balls;
       for (std::uint64_t n = 0; n < points.size(); ++n) balls.push_back(spheres.ball(n));
-      PointsRow row;
-      row.grid = "PointIndexGrid";
-      row.radii = sets[s].name;
-      row.lookup = lookup_name(lookup);
-      row.points = points.size();
-      const auto scene = spheres.scene();
-      row.reach = *std::max_element(scene.reach.begin(), scene.reach.end());
-      random = set_random;
-      check_rays(o, random, clusters.positions, scene, testing::reference_balls(balls), row, result);
-      result.rows.push_back(row);
+      const std::vector<oracle::points::Ball> reference = testing::reference_balls(balls);
+      for (const vdb::PointWalk walk : walks) {
+        PointsRow row;
+        row.grid = "PointIndexGrid";
+        row.radii = sets[s].name;
+        row.lookup = lookup_name(lookup);
+        row.walk = walk_name(walk);
+        row.points = points.size();
+        const auto scene = spheres.scene(walk);
+        row.reach = *std::max_element(scene.reach.begin(), scene.reach.end());
+        random = set_random;
+        check_rays(o, random, clusters.positions, scene, reference, row, result);
+        result.rows.push_back(row);
+      }
     }
   }
   if (result.setup_error.empty()) run_point_data_sets(o, clusters, result);

@@ -26,6 +26,7 @@ struct PointsRow {
   std::string grid;              ///< PointIndexGrid (with the point array) or PointDataGrid
   std::string radii;             ///< how the balls' radii were chosen
   std::string lookup;            ///< "grid buckets" or "ball lists" (vdb::PointLookup)
+  std::string walk;              ///< "tree" or "flat" (vdb::PointWalk)
   std::uint64_t points = 0;      ///< balls in the set
   std::uint64_t rays = 0;
   std::uint64_t rays_hit = 0;    ///< rays the brute force finds some hit for

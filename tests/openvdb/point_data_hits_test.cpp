@@ -4,7 +4,8 @@
 // formed exactly by the CORE reference of oracle/points: nothing of the adapter's reading or of
 // grid_point_center.hpp is used. Every position codec OpenVDB has for
 // Vec3f; radii uniform and from a "pscale" attribute; maps uniform, anisotropic, translated;
-// each set through both lookups, the grid's buckets and the ball lists.
+// each set through both lookups, the grid's buckets and the ball lists, each through both
+// walks, tree and flat.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -133,9 +134,14 @@ void check_codec(const char* codec, std::mt19937_64& random, Tally& tally) {
       for (int r = 0; r < 25; ++r) {
         const Ray<double> ray = random_ray(random, scene, setup);
         SCOPED_TRACE(where + ", ray " + testing::hex_ray(ray));
-        const testing::PointHitsCheck check = testing::check_point_hits(buckets.scene(), balls, ray);
-        ASSERT_EQ(check.difference, "") << "grid buckets";
-        ASSERT_EQ(testing::check_point_hits(lists.scene(), balls, ray).difference, "") << "ball lists";
+        const testing::PointHitsCheck check = testing::check_point_hits(buckets.scene(PointWalk::tree), balls, ray);
+        ASSERT_EQ(check.difference, "") << "grid buckets, tree walk";
+        ASSERT_EQ(testing::check_point_hits(buckets.scene(PointWalk::flat), balls, ray).difference, "")
+            << "grid buckets, flat walk";
+        ASSERT_EQ(testing::check_point_hits(lists.scene(PointWalk::tree), balls, ray).difference, "")
+            << "ball lists, tree walk";
+        ASSERT_EQ(testing::check_point_hits(lists.scene(PointWalk::flat), balls, ray).difference, "")
+            << "ball lists, flat walk";
         ++tally.rays;
         tally.hits += check.expected.size();
         tally.rays_hit += !check.expected.empty();

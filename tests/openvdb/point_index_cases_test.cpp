@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <ostream>
 #include <vector>
 
@@ -19,12 +20,19 @@
 
 namespace celldda::vdb {
 
-// How gtest names a case's lookup in ctest's test names (found by argument-dependent lookup).
-static void PrintTo(PointLookup lookup, std::ostream* out) {
-  *out << (lookup == PointLookup::ball_lists ? "ball lists" : "grid buckets");
-}
-
 namespace {
+
+// A hand case's lookup and walk.
+struct Setting {
+  PointLookup lookup;
+  PointWalk walk;
+};
+
+// How gtest names a case's setting in ctest's test names (found by argument-dependent lookup).
+[[maybe_unused]] void PrintTo(const Setting& setting, std::ostream* out) {
+  *out << (setting.lookup == PointLookup::ball_lists ? "ball lists" : "grid buckets") << ", "
+       << (setting.walk == PointWalk::flat ? "flat" : "tree") << " walk";
+}
 
 using testing::PointList;
 
@@ -42,21 +50,31 @@ struct Fixture {
     grid = ::openvdb::tools::createPointIndexGrid<::openvdb::tools::PointIndexGrid>(points, *transform);
     spheres.emplace(*grid, points, radii_in);
   }
-  Fixture(std::vector<::openvdb::Vec3R> positions, PointRadii radii_in, PointLookup lookup) {
+  Fixture(std::vector<::openvdb::Vec3R> positions, PointRadii radii_in, Setting setting)
+      : walk(setting.walk) {
     ::openvdb::initialize();
     points.positions = std::move(positions);
     grid = ::openvdb::tools::createPointIndexGrid<::openvdb::tools::PointIndexGrid>(
         points, *::openvdb::math::Transform::createLinearTransform(1.0));
-    spheres.emplace(*grid, points, radii_in, lookup);
+    spheres.emplace(*grid, points, radii_in, setting.lookup);
   }
+
+  /// The spheres' scene through this fixture's walk.
+  auto scene() const { return spheres->scene(walk); }
+
+  PointWalk walk = PointWalk::automatic;
 };
 
-// The hit cases run through both lookups.
-class PointIndexCases : public ::testing::TestWithParam<PointLookup> {};
+// The hit cases run through both lookups, each through both walks.
+class PointIndexCases : public ::testing::TestWithParam<Setting> {};
 INSTANTIATE_TEST_SUITE_P(Lookups, PointIndexCases,
-                         ::testing::Values(PointLookup::grid_buckets, PointLookup::ball_lists),
-                         [](const ::testing::TestParamInfo<PointLookup>& case_info) {
-                           return case_info.param == PointLookup::ball_lists ? "BallLists" : "GridBuckets";
+                         ::testing::Values(Setting{PointLookup::grid_buckets, PointWalk::tree},
+                                           Setting{PointLookup::grid_buckets, PointWalk::flat},
+                                           Setting{PointLookup::ball_lists, PointWalk::tree},
+                                           Setting{PointLookup::ball_lists, PointWalk::flat}),
+                         [](const ::testing::TestParamInfo<Setting>& case_info) {
+                           return std::string(case_info.param.lookup == PointLookup::ball_lists ? "BallLists" : "GridBuckets") +
+                                  (case_info.param.walk == PointWalk::flat ? "Flat" : "Tree");
                          });
 
 TEST_P(PointIndexCases, ABallReachingIntoTheNextCellIsHit) {
@@ -65,7 +83,7 @@ TEST_P(PointIndexCases, ABallReachingIntoTheNextCellIsHit) {
   Fixture f({{0.45, 0, 0}}, PointRadii{0.4}, GetParam());
   ASSERT_EQ(f.spheres->error(), PointSetError::none);
   const Ray<double> ray{{0.8, -5, 0}, {0, 1, 0}, 0, 10};
-  const std::optional<points::PointHit> hit = points::first_hit(f.spheres->scene(), ray);
+  const std::optional<points::PointHit> hit = points::first_hit(f.scene(), ray);
   ASSERT_TRUE(hit);
   EXPECT_EQ(hit->id, 0u);
   EXPECT_TRUE(oracle::points::is_rounded_entry_time(ray, {{0.45, 0, 0}, 0.4}, hit->t));
@@ -76,11 +94,11 @@ TEST_P(PointIndexCases, EqualEntryTimesGoToTheSmallerIndex) {
   Fixture f({{3, 0.25, 0}, {-2, 0, 0}, {3, 0.25, 0}, {3, -0.25, 0}}, PointRadii{0.5}, GetParam());
   const Ray<double> ray{{0, 0, 0}, {1, 0, 0}, 0, 10};
   // Points 0, 2 and 3 are entered at the same time, 3 - sqrt(0.1875); point 1 lies behind.
-  const std::optional<points::PointHit> hit = points::first_hit(f.spheres->scene(), ray);
+  const std::optional<points::PointHit> hit = points::first_hit(f.scene(), ray);
   ASSERT_TRUE(hit);
   EXPECT_EQ(hit->id, 0u);
   std::vector<std::uint64_t> all;
-  ASSERT_TRUE(points::for_each_hit(f.spheres->scene(), ray, [&](const points::PointHit& h) {
+  ASSERT_TRUE(points::for_each_hit(f.scene(), ray, [&](const points::PointHit& h) {
                 all.push_back(h.id);
                 return true;
               }).ok());
@@ -90,7 +108,7 @@ TEST_P(PointIndexCases, EqualEntryTimesGoToTheSmallerIndex) {
 TEST_P(PointIndexCases, ARayStartingInsideHitsAtT0) {
   Fixture f({{1, 1, 1}}, PointRadii{0.75}, GetParam());
   const Ray<double> ray{{1.5, 1, 1}, {0, 0, -1}, 0.125, 10};
-  const std::optional<points::PointHit> hit = points::first_hit(f.spheres->scene(), ray);
+  const std::optional<points::PointHit> hit = points::first_hit(f.scene(), ray);
   ASSERT_TRUE(hit);
   EXPECT_TRUE(hit->inside_at_t0);
   EXPECT_EQ(hit->t, 0.125);
@@ -100,19 +118,19 @@ TEST_P(PointIndexCases, ARayStartingInsideHitsAtT0) {
 TEST_P(PointIndexCases, ATangentRayHitsAtItsOnePoint) {
   Fixture f({{0, 1, 0}}, PointRadii{1}, GetParam());
   const Ray<double> ray{{-5, 0, 0}, {1, 0, 0}, 0, 10};
-  const std::optional<points::PointHit> hit = points::first_hit(f.spheres->scene(), ray);
+  const std::optional<points::PointHit> hit = points::first_hit(f.scene(), ray);
   ASSERT_TRUE(hit);
   EXPECT_EQ(hit->t, 5);
   EXPECT_EQ(hit->position, (std::array<double, 3>{0, 0, 0}));
   EXPECT_EQ(hit->normal, (std::array<double, 3>{0, -1, 0}));
   // 2^-40 below the tangent the ray misses.
-  EXPECT_FALSE(points::first_hit(f.spheres->scene(), Ray<double>{{-5, -0x1p-40, 0}, {1, 0, 0}, 0, 10}));
+  EXPECT_FALSE(points::first_hit(f.scene(), Ray<double>{{-5, -0x1p-40, 0}, {1, 0, 0}, 0, 10}));
 }
 
 TEST_P(PointIndexCases, AZeroRadiusPointOnTheRayIsHit) {
   Fixture f({{2, 0.5, 0.5}}, PointRadii{0}, GetParam());
   const Ray<double> ray{{0, 0.5, 0.5}, {1, 0, 0}, 0, 10};
-  const std::optional<points::PointHit> hit = points::first_hit(f.spheres->scene(), ray);
+  const std::optional<points::PointHit> hit = points::first_hit(f.scene(), ray);
   ASSERT_TRUE(hit);
   EXPECT_EQ(hit->t, 2);
   EXPECT_EQ(hit->normal, (std::array<double, 3>{-1, 0, 0}));  // -d / |d| for a zero radius
@@ -121,13 +139,13 @@ TEST_P(PointIndexCases, AZeroRadiusPointOnTheRayIsHit) {
 TEST_P(PointIndexCases, PerPointRadiiGrowTheReachByTheLargest) {
   Fixture f({{0, 0, 0}, {10, 0, 0}}, PointRadii{}, GetParam());
   const std::vector<double> radii{0.25, 2.5};
-  PointIndexSpheres<PointList> spheres(*f.grid, f.points, PointRadii{0, &radii}, GetParam());
+  PointIndexSpheres<PointList> spheres(*f.grid, f.points, PointRadii{0, &radii}, GetParam().lookup);
   ASSERT_EQ(spheres.error(), PointSetError::none);
   EXPECT_EQ(spheres.max_radius(), 2.5);
   EXPECT_EQ(spheres.reach(), (std::array<std::int64_t, 3>{3, 3, 3}));
   // The ray passes 2.25 voxels beside point 1: only its large ball reaches it.
   const std::optional<points::PointHit> hit =
-      points::first_hit(spheres.scene(), Ray<double>{{-3, 2.25, 0}, {1, 0, 0}, 0, 20});
+      points::first_hit(spheres.scene(GetParam().walk), Ray<double>{{-3, 2.25, 0}, {1, 0, 0}, 0, 20});
   ASSERT_TRUE(hit);
   EXPECT_EQ(hit->id, 1u);
 }
@@ -137,7 +155,7 @@ TEST_P(PointIndexCases, SinksStopAndAnyHitStopsAtTheFirstFound) {
   const Ray<double> ray{{0, 0, 0}, {1, 0, 0}, 0, 10};
   int reported = 0;
   const points::PointQueryStatus status =
-      points::for_each_hit(f.spheres->scene(), ray, [&](const points::PointHit&) {
+      points::for_each_hit(f.scene(), ray, [&](const points::PointHit&) {
         ++reported;
         return false;
       });
@@ -145,7 +163,7 @@ TEST_P(PointIndexCases, SinksStopAndAnyHitStopsAtTheFirstFound) {
   EXPECT_TRUE(status.stopped);
   EXPECT_EQ(reported, 1);
   points::PointQueryStatus any_status;
-  EXPECT_TRUE(points::any_hit(f.spheres->scene(), ray, &any_status));
+  EXPECT_TRUE(points::any_hit(f.scene(), ray, &any_status));
   EXPECT_EQ(any_status.points_tested, 1u);
   EXPECT_FALSE(any_status.stopped);
 }
@@ -154,10 +172,10 @@ TEST_P(PointIndexCases, APointTheGridDoesNotHoldIsNeverHit) {
   Fixture f({{1, 0, 0}, {2, 0, 0}}, PointRadii{0.25}, GetParam());
   PointList more = f.points;  // the grid holds indices 0 and 1 only
   more.positions.emplace_back(3, 0, 0);
-  const PointIndexSpheres<PointList> spheres(*f.grid, more, PointRadii{0.25}, GetParam());
+  const PointIndexSpheres<PointList> spheres(*f.grid, more, PointRadii{0.25}, GetParam().lookup);
   ASSERT_EQ(spheres.error(), PointSetError::none);
   std::vector<std::uint64_t> all;
-  ASSERT_TRUE(points::for_each_hit(spheres.scene(), Ray<double>{{0, 0, 0}, {1, 0, 0}, 0, 10},
+  ASSERT_TRUE(points::for_each_hit(spheres.scene(GetParam().walk), Ray<double>{{0, 0, 0}, {1, 0, 0}, 0, 10},
                                    [&](const points::PointHit& h) {
                                      all.push_back(h.id);
                                      return true;
@@ -170,7 +188,7 @@ TEST_P(PointIndexCases, AnEmptySetHasNoHits) {
   Fixture f({}, PointRadii{1}, GetParam());
   ASSERT_EQ(f.spheres->error(), PointSetError::none);
   points::PointQueryStatus status;
-  EXPECT_FALSE(points::first_hit(f.spheres->scene(), Ray<double>{{0, 0, 0}, {1, 1, 1}, 0, 100}, &status));
+  EXPECT_FALSE(points::first_hit(f.scene(), Ray<double>{{0, 0, 0}, {1, 1, 1}, 0, 100}, &status));
   EXPECT_TRUE(status.ok());
   EXPECT_EQ(status.points_tested, 0u);
 }
@@ -178,14 +196,35 @@ TEST_P(PointIndexCases, AnEmptySetHasNoHits) {
 TEST_P(PointIndexCases, RaysOutsideTheDomainAreRefused) {
   Fixture f({{1, 0, 0}}, PointRadii{0.5}, GetParam());
   points::PointQueryStatus status;
-  EXPECT_FALSE(points::first_hit(f.spheres->scene(),
+  EXPECT_FALSE(points::first_hit(f.scene(),
                                  Ray<double>{{0, 0, 0}, {1, 0, 0}, 0, INFINITY}, &status));
   EXPECT_EQ(status.ray_error, points::SphereError::non_finite);
-  EXPECT_FALSE(points::any_hit(f.spheres->scene(), Ray<double>{{0, 0, 0}, {0, 0, 0}, 0, 1}, &status));
+  EXPECT_FALSE(points::any_hit(f.scene(), Ray<double>{{0, 0, 0}, {0, 0, 0}, 0, 1}, &status));
   EXPECT_EQ(status.ray_error, points::SphereError::zero_direction);
-  EXPECT_FALSE(points::for_each_hit(f.spheres->scene(), Ray<double>{{0, 0, 0}, {1, 0, 0}, 2, 1},
+  EXPECT_FALSE(points::for_each_hit(f.scene(), Ray<double>{{0, 0, 0}, {1, 0, 0}, 2, 1},
                                     [](const points::PointHit&) { return true; })
                    .ok());
+}
+
+TEST(PointIndexWalkChoice, TheAutomaticWalkIsFlatWhereTheLeavesFillTheirBox) {
+  // Two points a hundred voxels apart: two leaves of a box of 13 x 1 x 1 leaf blocks.
+  Fixture apart({{0, 0, 0}, {100, 0, 0}}, PointRadii{0.25});
+  EXPECT_DOUBLE_EQ(apart.spheres->leaf_fill(), 2.0 / 13);
+  EXPECT_EQ(apart.spheres->scene().walk, points::CellWalk::tree);
+  // A point in every leaf of a 2 x 2 x 2 block of leaves, and one empty leaf of 3 x 3 x 1.
+  Fixture full({{1, 1, 1}, {9, 1, 1}, {1, 9, 1}, {9, 9, 1}, {1, 1, 9}, {9, 1, 9}, {1, 9, 9}, {9, 9, 9}},
+               PointRadii{0.25});
+  EXPECT_DOUBLE_EQ(full.spheres->leaf_fill(), 1);
+  EXPECT_EQ(full.spheres->scene().walk, points::CellWalk::flat);
+  Fixture most({{1, 1, 1}, {9, 1, 1}, {17, 1, 1}, {1, 9, 1}, {9, 9, 1}, {17, 9, 1}, {1, 17, 1}, {9, 17, 1}},
+               PointRadii{0.25});
+  EXPECT_DOUBLE_EQ(most.spheres->leaf_fill(), 8.0 / 9);
+  EXPECT_EQ(most.spheres->scene().walk, points::CellWalk::flat);
+  // Asked for, either walk is given.
+  EXPECT_EQ(full.spheres->scene(PointWalk::tree).walk, points::CellWalk::tree);
+  EXPECT_EQ(apart.spheres->scene(PointWalk::flat).walk, points::CellWalk::flat);
+  // An empty set has no leaves: the tree walk, which ends at once.
+  EXPECT_EQ(Fixture({}, PointRadii{1}).spheres->scene().walk, points::CellWalk::tree);
 }
 
 TEST(PointIndexCaseRefusals, PointSetsThatCannotBeTracedSayWhy) {
@@ -213,7 +252,7 @@ TEST(PointIndexCaseRefusals, PointSetsThatCannotBeTracedSayWhy) {
     // cell reached), refused before anything is built.
     std::vector<::openvdb::Vec3R> many;
     for (int n = 0; n < 4100; ++n) many.emplace_back(n % 16, n / 16 % 16, n / 256);
-    EXPECT_EQ(Fixture(many, PointRadii{40}, PointLookup::ball_lists).spheres->error(),
+    EXPECT_EQ(Fixture(many, PointRadii{40}, Setting{PointLookup::ball_lists, PointWalk::automatic}).spheres->error(),
               PointSetError::too_many_listings);
   }
   // A ball reaching 5^3 cells: more than 27 listings a point, so automatic takes the buckets.

@@ -4,7 +4,7 @@
 // library's walk. Point sets are
 // concentrated on cell boundaries, half-integers and leaf boundaries; radii from 0 to several
 // voxels, uniform and per point; maps uniform, anisotropic and translated; each set through both
-// lookups, the grid's buckets and the ball lists.
+// lookups, the grid's buckets and the ball lists, each through both walks, tree and flat.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -112,8 +112,11 @@ TEST(PointIndexHits, EveryQueryMatchesTheBruteForce) {
         const Ray<double> ray = random_ray(random, scene, *setup.transform);
         SCOPED_TRACE(setup.name + " trial " + std::to_string(trial) + " ray " + testing::hex_ray(ray));
         for (const Spheres* spheres : {&buckets, &lists}) {
-          const testing::PointHitsCheck check = testing::check_point_hits(spheres->scene(), balls, ray);
-          EXPECT_EQ(check.difference, "") << (spheres == &lists ? "ball lists" : "grid buckets");
+          const char* lookup = spheres == &lists ? "ball lists" : "grid buckets";
+          EXPECT_EQ(testing::check_point_hits(spheres->scene(PointWalk::flat), balls, ray).difference, "")
+              << lookup << ", flat walk";
+          const testing::PointHitsCheck check = testing::check_point_hits(spheres->scene(PointWalk::tree), balls, ray);
+          EXPECT_EQ(check.difference, "") << lookup << ", tree walk";
           tested_all += check.tested_for_all;
           tested_first += check.tested_for_first;
           if (spheres == &lists) continue;

@@ -51,6 +51,20 @@ enum class PointLookup : std::uint8_t {
   grid_buckets,  ///< the grid's buckets and the grown walk (celldda/points/grown_cells.hpp)
 };
 
+/// Which cells the queries of scene() walk (celldda/points/point_hits.hpp's CellWalk); the
+/// answers are the same either way.
+enum class PointWalk : std::uint8_t {
+  automatic,  ///< flat where the reach tree's leaves fill at least half of their box, else tree
+  tree,       ///< the reach tree's hierarchy, its empty blocks skipped
+  flat,       ///< every cell of the ray in the reach tree's active box, no descents
+};
+
+/// The automatic walk's limit: flat when the reach tree's leaves are at least this share of the
+/// leaf-sized blocks of their bounding box. There most rays cross leaf after leaf, and a flat
+/// step costs less than the descents and block steps the hierarchy pays to skip the few gaps
+/// (celldda-bench-points measures both on its scenes, whose boxes are full).
+inline constexpr double min_leaf_fill_for_flat_walk = 0.5;
+
 /// The automatic lookup's limit: listings a point on average (a box of 3 x 3 x 3 cells).
 inline constexpr double max_listings_per_point = 27;
 
@@ -114,10 +128,16 @@ class PointSetBase {
   std::size_t index_bytes() const { return reach_tree_bytes() + (lists_ ? lists_->bytes() : 0); }
 
   /// What the point queries walk (valid while the adapter lives; error() must be none): the
-  /// reach tree with Claim 1's reach, or, for ball lists, their cells with a reach of zero.
-  points::PointScene<ReachView, Derived> scene() const {
-    return {*reach_view_, static_cast<const Derived&>(*this), map_, walk_reach_};
+  /// reach tree with Claim 1's reach, or, for ball lists, their cells with a reach of zero;
+  /// through its hierarchy or flat, as `walk` says.
+  points::PointScene<ReachView, Derived> scene(PointWalk walk = PointWalk::automatic) const {
+    const bool flat = walk == PointWalk::flat || (walk == PointWalk::automatic && leaf_fill_ >= min_leaf_fill_for_flat_walk);
+    return {*reach_view_, static_cast<const Derived&>(*this), map_, walk_reach_,
+            flat ? points::CellWalk::flat : points::CellWalk::tree};
   }
+  /// The share of the leaf-sized blocks of the reach tree's leaf box that hold a leaf (0 for
+  /// an empty tree): what PointWalk::automatic decides by.
+  double leaf_fill() const { return leaf_fill_; }
 
  protected:
   PointSetBase() = default;
@@ -148,8 +168,21 @@ class PointSetBase {
   /// The reach tree (its nonempty buckets on entry) dilated to the reach, walked with it.
   void grow_reach_tree() {
     dilate_to_reach(reach_tree_, reach_);
-    reach_view_.emplace(reach_tree_);  // after the dilation: the view reads its bounds once
+    take_reach_view();  // after the dilation: the view reads its bounds once
     walk_reach_ = reach_;
+  }
+
+  /// The view of the finished reach tree, and its leaf fill.
+  void take_reach_view() {
+    reach_view_.emplace(reach_tree_);
+    ::openvdb::CoordBBox box;
+    if (!reach_tree_.evalLeafBoundingBox(box)) return;
+    // The box runs from a leaf's first voxel to a leaf's last: its width is a multiple of DIM.
+    constexpr std::int64_t leaf = ::openvdb::MaskTree::LeafNodeType::DIM;
+    double blocks = 1;
+    for (int a = 0; a < 3; ++a)
+      blocks *= static_cast<double>((std::int64_t{box.max()[a]} - box.min()[a] + 1) / leaf);
+    leaf_fill_ = static_cast<double>(reach_tree_.leafCount()) / blocks;
   }
 
   /// For `lookup` ball_lists, or automatic within max_listings_per_point: the lists of `balls`
@@ -169,7 +202,7 @@ class PointSetBase {
       return false;
     lists_.emplace(balls);
     reach_tree_.topologyUnion(lists_->tree());
-    reach_view_.emplace(reach_tree_);
+    take_reach_view();
     walk_reach_ = {0, 0, 0};
     return true;
   }
@@ -191,6 +224,7 @@ class PointSetBase {
   std::array<std::int64_t, 3> reach_{};
   std::array<std::int64_t, 3> walk_reach_{};  // the scene's: reach_, or zero for ball lists
   std::optional<BallListTree> lists_;
+  double leaf_fill_ = 0;
 };
 
 }  // namespace celldda::vdb

@@ -16,7 +16,11 @@
 //     takes its own cursor, which may cache what it looked up last (an OpenVDB ValueAccessor):
 //     the buckets themselves stay read-only;
 //   - the axis-aligned map of the cells (voxel n's world box is index-space [n - 1/2, n + 1/2))
-//     and the reach of grown_cells.hpp's Claim 1.
+//     and the reach of grown_cells.hpp's Claim 1;
+//   - the walk (CellWalk): the reach view's active cells through its hierarchy, or, where its
+//     active box is mostly full, every cell of the ray in that box without descents. The claims
+//     hold for both: each asks only that the cells of a run of the flat list inside the reach
+//     view come one after another, the run's first after a cell outside it.
 // The queries keep no state between calls and the scene is read-only, so many threads may
 // query one scene at once.
 #pragma once
@@ -35,6 +39,16 @@
 
 namespace celldda::points {
 
+/// Which cells a point query passes to its lookup. Either way every cell of the ray that the
+/// reach view holds is passed, in the flat list's order, with no other cell between two
+/// consecutive cells of a run of held cells, which is all that grown_cells.hpp's Claims 2 and 3
+/// and ball_lists.hpp's Claims B and C ask of the walk: the answers are the same.
+enum class CellWalk : std::uint8_t {
+  tree,  ///< the reach view's hierarchy: its active cells only, the empty blocks skipped
+  flat,  ///< every cell of the flat list within the reach view's active box (tree::for_each_cell):
+         ///< faster where that box is mostly full, as no descent is paid
+};
+
 /// What a point query walks: see the header comment. The views must outlive it.
 template <class ReachView, class Buckets>
 struct PointScene {
@@ -42,6 +56,7 @@ struct PointScene {
   const Buckets& buckets;
   world::AxisMap map;
   std::array<std::int64_t, 3> reach{};
+  CellWalk walk = CellWalk::tree;
 };
 
 /// One ray's hit on one point.
@@ -141,16 +156,22 @@ PointQueryStatus walk(const PointScene<ReachView, Buckets>& scene, const Ray<dou
   };
   // A reach of zero (ball lists): N(c) minus N(p) is c itself, the walk's cells being distinct.
   const bool reach_zero = scene.reach == std::array<std::int64_t, 3>{0, 0, 0};
-  const tree::QueryResult result = tree::for_each_active(
-      scene.reach_view, scene.map, ray, Convention::cell, tree::Tiles::expanded,
-      [&](const tree::ActiveEntry<double>& entry) {
-        if (!before_cell(entry.t_enter)) return false;
-        const bool go_on = reach_zero ? look(entry.ijk)
-                                      : look_into_new_cells(entry.ijk, has_previous, previous, scene.reach, look);
-        has_previous = true;
-        previous = entry.ijk;
-        return go_on;
-      });
+  const auto visit = [&](const Index3& cell, double t_enter) {
+    if (!before_cell(t_enter)) return false;
+    const bool go_on = reach_zero ? look(cell)
+                                  : look_into_new_cells(cell, has_previous, previous, scene.reach, look);
+    has_previous = true;
+    previous = cell;
+    return go_on;
+  };
+  const tree::QueryResult result =
+      scene.walk == CellWalk::flat
+          ? tree::for_each_cell(scene.reach_view, scene.map, ray, Convention::cell,
+                                [&](const Entry<double>& entry) { return visit(entry.ijk, entry.t_enter); })
+          : tree::for_each_active(scene.reach_view, scene.map, ray, Convention::cell, tree::Tiles::expanded,
+                                  [&](const tree::ActiveEntry<double>& entry) {
+                                    return visit(entry.ijk, entry.t_enter);
+                                  });
   status.walk_error = result.error;
   return status;
 }

@@ -174,6 +174,28 @@ class TreeDDA {
     return true;
   }
 
+  /// The flat level-0 list of the clipped ray instead of the hierarchy: sink(const Entry<T>&)
+  /// for every cell from the clip's first voxel to its last, whatever the tree holds there
+  /// (false: stop), zero-length entries included; false when the sink stopped. For a caller
+  /// that looks its cells up itself where the tree is dense: there the descents cost more than
+  /// they skip. The same entries, bit for bit, as the flat exact traversal of the ray from the
+  /// clip's start to its end (a restart, run_length_dda.hpp).
+  template <class Sink>
+  bool run_cells(Sink&& sink) {
+    if (error_ != RayError::none) return true;
+    Instant start{-1, static_cast<double>(ray_.t0)}, end{-1, static_cast<double>(ray_.t1)};
+    VoxelSpan span;
+    double start_time = 0, end_time = 0;
+    if (!clip(start, end, span.first, span.last, start_time, end_time)) return true;
+    const Ray<T> clipped{ray_.origin, ray_.direction, time_in_t(start, start_time),
+                         time_in_t(end, end_time)};
+    RunLengthDDA<T, Crossings> dda(clipped, Grid{convention_, 0}, span, crossings_);
+    Entry<T> entry;
+    while (dda.next(entry))
+      if (!sink(static_cast<const Entry<T>&>(entry))) return false;
+    return true;
+  }
+
   /// Exact decisions of the clip and the descents, and their fallbacks.
   const exact::PathCounts& path_counts() const { return counts_; }
 

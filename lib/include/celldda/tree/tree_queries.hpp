@@ -99,6 +99,16 @@ QueryResult for_each_span(const View& view, const Ray<T>& ray, Convention conven
 }
 
 template <class T, class View, class LineT, class Sink>
+QueryResult for_each_cell(const View& view, const Ray<T>& ray, Convention convention,
+                          const LineT& line, Sink&& sink) {
+  TreeDDA<T, View, LineT> dda(view, ray, convention, Tiles::expanded, line, Clip::active_bounds);
+  QueryResult result;
+  result.error = dda.error();
+  result.stopped = !dda.run_cells(sink);
+  return result;
+}
+
+template <class T, class View, class LineT, class Sink>
 QueryResult for_each_node(const View& view, const Ray<T>& ray, Convention convention,
                           const LineT& line, Sink&& sink) {
   return run_query(
@@ -132,6 +142,16 @@ template <class T, class View, class Sink>
 QueryResult for_each_span(const View& view, const Ray<T>& ray, Convention convention,
                           Sink&& sink) {
   return detail::for_each_span(view, ray, convention, Line::of(ray, convention), sink);
+}
+
+/// Calls sink(const Entry<T>&) for every cell of the flat list (contract section 3) from the
+/// first to the last voxel of the active voxels' box that the ray passes, active or not, in
+/// order (TreeDDA::run_cells): the walk of a caller that looks its cells up itself in a dense
+/// tree, where descending costs more than it skips.
+template <class T, class View, class Sink>
+QueryResult for_each_cell(const View& view, const Ray<T>& ray, Convention convention,
+                          Sink&& sink) {
+  return detail::for_each_cell(view, ray, convention, Line::of(ray, convention), sink);
 }
 
 /// Calls sink(const NodeVisit<T>&) for every block the traversal examines at every tree level,

@@ -214,6 +214,14 @@ QueryResult for_each_active(const View& view, const world::AxisMap& map, const R
                                  tiles, sink);
 }
 
+/// for_each_cell for a ray in world coordinates through `map`.
+template <class T, class View, class Sink>
+QueryResult for_each_cell(const View& view, const world::AxisMap& map, const Ray<T>& ray,
+                          Convention convention, Sink&& sink) {
+  return detail::for_each_cell(view, ray, convention, world::WorldLine::of(ray, convention, map),
+                               sink);
+}
+
 /// first_active for a ray in world coordinates through `map`.
 template <class T, class View>
 std::optional<ActiveEntry<T>> first_active(const View& view, const world::AxisMap& map,
