@@ -65,12 +65,18 @@ TEST(SphereFilterShare, TheFilterDecidesAlmostEveryRandomQuery) {
     }
   }
   std::printf("sign tests %llu, decided in plain double %llu, fallbacks %llu; roundings %llu, "
-              "searches %llu\n",
+              "searches %llu; midpoints placed %llu, by a direct evaluation %llu\n",
               static_cast<unsigned long long>(counts.sign_tests),
               static_cast<unsigned long long>(counts.sign_plain),
               static_cast<unsigned long long>(counts.sign_fallbacks),
               static_cast<unsigned long long>(counts.roundings),
-              static_cast<unsigned long long>(counts.rounding_searches));
+              static_cast<unsigned long long>(counts.rounding_searches),
+              static_cast<unsigned long long>(counts.entry_sides),
+              static_cast<unsigned long long>(counts.entry_side_fallbacks));
+  // Each rounding places the two midpoints beside its answer at least; the Taylor form about
+  // the estimate places them (its bounds are those of a direct double-double evaluation).
+  EXPECT_GE(counts.entry_sides, 2 * counts.roundings);
+  EXPECT_LE(counts.entry_side_fallbacks * 1000, counts.entry_sides);
   // A quarter or more of the queries enter their ball after t0: the rounding is exercised.
   EXPECT_GT(counts.roundings, static_cast<std::uint64_t>(queries / 4));
   // Random doubles put no decision within the filter's bound (about 2^-100 relative) of zero
@@ -78,9 +84,8 @@ TEST(SphereFilterShare, TheFilterDecidesAlmostEveryRandomQuery) {
   EXPECT_LE(counts.sign_fallbacks * 1000, counts.sign_tests);
   EXPECT_LE(counts.rounding_searches * 1000, counts.roundings);
   // Plain double decides most signs away from an entry (at t0, t1, and D); the signs beside
-  // an entry start in double-double, so that stage ran too.
+  // an entry are the Taylor form's, in double-double (above).
   EXPECT_GE(counts.sign_plain * 2, counts.sign_tests);
-  EXPECT_LT(counts.sign_plain + counts.sign_fallbacks, counts.sign_tests);
 
   // Orders on one ray: a second ball about a point of the ray, so that the ray hits it too;
   // its entry and the first one differ after rounding except by a rare chance.
@@ -152,6 +157,34 @@ TEST(SphereFilterShare, PlainDoubleSignsAreExactWhereTheyDecide) {
   EXPECT_GT(declined, queries / 10);  // f beside an entry
 }
 
+// The Taylor form about a point a few doubles from the entry (sphere_hit.hpp's
+// EntryNeighbourhood) against the direct evaluation, at the entry and the midpoints beside it
+// and its neighbours: the same side every time.
+TEST(SphereFilterShare, TaylorSidesAreTheDirectOnes) {
+  constexpr std::uint64_t taylor_seed = 20261222;
+  std::printf("seed %llu\n", static_cast<unsigned long long>(taylor_seed));
+  std::mt19937_64 random(taylor_seed);
+  std::uniform_int_distribution<int> ulps(-3, 3);
+  int compared = 0;
+  for (int i = 0; i < queries / 4; ++i) {
+    const RandomQuery r = random_query(random);
+    const detail::Query q{r.ray, r.sphere};
+    const SphereEntry e = sphere_entry(r.ray, r.sphere);
+    if (!e.hit || e.inside_at_t0 || std::fabs(e.t) < detail::root_floor) continue;
+    double x0 = e.t;
+    for (int n = ulps(random); n != 0; n += n > 0 ? -1 : 1) x0 = n > 0 ? exact::next_up(x0) : exact::next_down(x0);
+    const detail::EntryNeighbourhood around = detail::neighbourhood_of(q, x0);
+    for (const double x : {exact::next_down(e.t), e.t, exact::next_up(e.t)})
+      for (const double h : {(exact::next_down(x) - x) / 2, 0.0, (exact::next_up(x) - x) / 2}) {
+        EXPECT_EQ(detail::side_near(q, around, x, h, nullptr), detail::side_of_entry(q, x, h, nullptr))
+            << "query " << i << std::hexfloat << " at " << x << " + " << h << " about " << x0;
+        ++compared;
+      }
+  }
+  std::printf("%d sides compared\n", compared);
+  EXPECT_GT(compared, queries / 4);  // nine a query that enters its ball after t0: a quarter or more
+}
+
 TEST(SphereFilterShare, TangentRaysAndMidpointEntriesReachTheFallback) {
   SphereCounts counts;
   const Ray<double> along_x{{0, 0, 0}, {1, 0, 0}, 0, 10};
@@ -162,9 +195,11 @@ TEST(SphereFilterShare, TangentRaysAndMidpointEntriesReachTheFallback) {
   const std::uint64_t after_tangent = counts.sign_fallbacks;
   EXPECT_GT(after_tangent, 0u);
   // Entry 4 + 2^-51 exactly on the midpoint of 4 and 4 + 2^-50: f there is exactly 0.
+  const std::uint64_t direct_sides = counts.entry_side_fallbacks;
   const SphereEntry midpoint = sphere_entry(along_x, {{6, 0, 0}, 2 - 0x1p-51}, &counts);
   EXPECT_EQ(midpoint.t, 4.0);
   EXPECT_GT(counts.sign_fallbacks, after_tangent);
+  EXPECT_GT(counts.entry_side_fallbacks, direct_sides);  // a zero the Taylor form cannot prove
   // 2^-53 inside tangent: D = 2^-52 - 2^-106 rounds to 0 in double, so the estimate is the
   // vertex 5, 2^-26 after the entry, where g = 0 stops the Newton step: the bisection runs.
   const Ray<double> grazing{{0, 1 - 0x1p-53, 0}, {1, 0, 0}, 0, 10};

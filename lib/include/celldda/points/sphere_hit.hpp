@@ -14,7 +14,9 @@
 //     t_in = t0 if f(t0) <= 0 (the ray starts in the ball), else r1.
 // The rounded entry RN(t_in) is found by (*) at the midpoints beside a double estimate (an
 // estimate polished by one Newton step; a bisection over the doubles when it is off), with
-// ties to even. Two entries are ordered by their rounded values when those differ (rounding
+// ties to even; the midpoints' signs come from f, g and A evaluated once at the estimate and
+// the quadratic's Taylor form (EntryNeighbourhood), a direct evaluation only where that cannot
+// tell. Two entries are ordered by their rounded values when those differ (rounding
 // is monotone); equal rounded entries are ordered exactly: sign(r1_a - r1_b) =
 // sign(B_a - B_b + sqrt D_b - sqrt D_a), decided by squaring twice (degree 8 in the inputs).
 //
@@ -119,6 +121,8 @@ struct SphereCounts {
   std::uint64_t sign_fallbacks = 0;     ///< ... of which the filters left to exact expansions
   std::uint64_t roundings = 0;          ///< entry times r1 rounded
   std::uint64_t rounding_searches = 0;  ///< ... of which the estimate's neighbourhood missed (bisection)
+  std::uint64_t entry_sides = 0;        ///< midpoints beside an entry placed (side_near)
+  std::uint64_t entry_side_fallbacks = 0;  ///< ... of which the Taylor form's bounds could not tell
   std::uint64_t orders = 0;             ///< entry times compared
   std::uint64_t order_algebraic = 0;    ///< ... of which equal rounded times needed the exact order
   std::uint64_t box_rejections = 0;     ///< balls whose bounding box the segment surely misses
@@ -129,6 +133,8 @@ struct SphereCounts {
     sign_fallbacks += o.sign_fallbacks;
     roundings += o.roundings;
     rounding_searches += o.rounding_searches;
+    entry_sides += o.entry_sides;
+    entry_side_fallbacks += o.entry_side_fallbacks;
     orders += o.orders;
     order_algebraic += o.order_algebraic;
     box_rejections += o.box_rejections;
@@ -330,12 +336,58 @@ inline int side_of_entry(const Query& q, double x, double h, SphereCounts* count
   return g > 0 ? 1 : 0;
 }
 
+/// side_of_entry where side_near's bounds could not decide: counted, out of line.
+CELLDDA_COLD inline int side_fallback(const Query& q, double x, double h, SphereCounts* counts) {
+  if (counts) ++counts->entry_side_fallbacks;
+  return side_of_entry(q, x, h, counts);
+}
+
 /// The smallest nonzero |r1| (the root floor above).
 inline constexpr double root_floor = 0x1p-350;
 
+/// f, g and A = d . d at a double x0 in double-double, from which the signs side_of_entry
+/// takes at any point x0 + delta near x0 follow in a few operations instead of a new
+/// evaluation of each polynomial, by the Taylor form of the quadratic (exact in real
+/// arithmetic):
+///     f(x0 + delta) = f(x0) + 2 delta g(x0) + delta^2 A,   g(x0 + delta) = g(x0) + delta A.
+/// delta = (x - x0) + h is held exactly (x - x0 by two_sum, h a half gap). The quanta stay
+/// within the header's: x0 and x are doubles of magnitude at least root_floor, so delta's parts
+/// are multiples of 2^-404; f(x0)'s terms are multiples of 2^-1028 and g(x0)'s of 2^-626, A's
+/// of 2^-224, so delta^2 A and delta g(x0) are multiples of 2^-1032, and every product's
+/// operands have quanta whose product is at least that.
+struct EntryNeighbourhood {
+  double x0 = 0;
+  exact::FilteredValue f, g, a;
+};
+
+inline EntryNeighbourhood neighbourhood_of(const Query& q, double x0) {
+  using F = exact::FilteredValue;
+  F a{};
+  for (int axis = 0; axis < 3; ++axis) a = a + F(q.ray.direction[axis]) * F(q.ray.direction[axis]);
+  return {x0, excess(q, F(x0)), slope(q, F(x0)), a};
+}
+
+/// side_of_entry(q, x, h) from the neighbourhood's Taylor form where its bounds prove the
+/// signs; where they cannot, side_of_entry itself (its filter, then exact expansions).
+inline int side_near(const Query& q, const EntryNeighbourhood& around, double x, double h,
+                     SphereCounts* counts) {
+  using F = exact::FilteredValue;
+  if (counts) ++counts->entry_sides;
+  const exact::TwoTerm offset = exact::two_sum(x, -around.x0);
+  const F delta = F(offset.hi, offset.lo) + F(h);
+  const int f = (around.f + F(2) * delta * around.g + delta * delta * around.a).sign();
+  if (f == F::undecided) return side_fallback(q, x, h, counts);
+  if (f < 0) return 1;
+  const int g = (around.g + delta * around.a).sign();
+  if (g == F::undecided) return side_fallback(q, x, h, counts);
+  if (f > 0) return g > 0 ? 1 : -1;
+  return g > 0 ? 1 : 0;
+}
+
 /// A double near r1 in [lo, hi]: the stable root formula in double, then one Newton step on
-/// f and g evaluated in double-double. Only an estimate: side_of_entry checks it.
-inline double estimate_entry(const Query& q, double lo, double hi) {
+/// f and g evaluated in double-double at that estimate, whose neighbourhood (above) is left in
+/// `around`. Only an estimate: side_near checks it.
+inline double estimate_entry(const Query& q, double lo, double hi, EntryNeighbourhood& around) {
   double a = 0, b = 0, c = -q.sphere.radius * q.sphere.radius;
   for (int axis = 0; axis < 3; ++axis) {
     const double d = q.ray.direction[axis];
@@ -348,9 +400,9 @@ inline double estimate_entry(const Query& q, double lo, double hi) {
   double x = b > 0 ? c / (b + s) : (b - s) / a;  // (b - s)/a without cancellation
   // x is finite: b + s > 0 when b > 0, and a >= 2^-120 (the domain).
   x = std::min(std::max(x, lo), hi);
-  using F = exact::FilteredValue;
-  const double f = excess(q, F(x)).estimate();
-  const double g = slope(q, F(x)).estimate();
+  around = neighbourhood_of(q, x);
+  const double f = around.f.estimate();
+  const double g = around.g.estimate();
   if (g != 0) {
     const double polished = x - f / (2 * g);
     if (polished >= lo && polished <= hi) x = polished;
@@ -401,17 +453,17 @@ CELLDDA_COLD inline double bisect_entry(const Query& q, double lo, double hi, Sp
 /// side of 0 with |lo|, |hi| >= root_floor: two moves of one double at most, then bisection.
 /// A move never leaves [lo, hi]: r1 lies in it, so its midpoints beyond lo and hi are on the
 /// known side. Every start gives the same answer; a good one (the estimate) saves the
-/// bisection.
+/// bisection. The moves' signs come from `around`, a neighbourhood of a double in [lo, hi].
 inline double round_entry_from(const Query& q, double lo, double hi, double x,
-                               SphereCounts* counts) {
+                               const EntryNeighbourhood& around, SphereCounts* counts) {
   for (int move = 0; move < 3; ++move) {
     const double down = exact::next_down(x), up = exact::next_up(x);
-    const int below = side_of_entry(q, x, (down - x) / 2, counts);  // sign(mid_below - r1)
+    const int below = side_near(q, around, x, (down - x) / 2, counts);  // sign(mid_below - r1)
     if (below > 0) {
       x = down;
       continue;
     }
-    const int above = side_of_entry(q, x, (up - x) / 2, counts);
+    const int above = side_near(q, around, x, (up - x) / 2, counts);
     if (above < 0) {
       x = up;
       continue;
@@ -422,6 +474,12 @@ inline double round_entry_from(const Query& q, double lo, double hi, double x,
     return x;
   }
   return bisect_entry(q, lo, hi, counts);
+}
+
+/// round_entry_from with the neighbourhood of the start itself.
+inline double round_entry_from(const Query& q, double lo, double hi, double x,
+                               SphereCounts* counts) {
+  return round_entry_from(q, lo, hi, x, neighbourhood_of(q, x), counts);
 }
 
 /// RN(r1), given D >= 0 and t0 < r1 <= t1.
@@ -437,7 +495,9 @@ inline double round_entry(const Query& q, SphereCounts* counts) {
   }
   const double lo = positive ? std::max(t0, root_floor) : t0;
   const double hi = positive ? t1 : std::min(t1, -root_floor);
-  return round_entry_from(q, lo, hi, estimate_entry(q, lo, hi), counts);
+  EntryNeighbourhood around;
+  const double estimate = estimate_entry(q, lo, hi, around);
+  return round_entry_from(q, lo, hi, estimate, around, counts);
 }
 
 /// sign(r1_a - r1_b) exactly, given D_a, D_b >= 0 (one ray, two balls). With X = B_a - B_b,
