@@ -112,6 +112,25 @@ void check_rays(const PointsStageOptions& o, std::mt19937_64& random, const std:
   }
 }
 
+// One row a walk of one set through one lookup (`set_row` holds the grid, radii and lookup), each
+// on the same rays, drawn from `random` as it is on entry (and left as after one walk's).
+template <class Spheres>
+void check_walks(const PointsStageOptions& o, std::mt19937_64& random,
+                 const std::vector<openvdb::Vec3d>& positions, const Spheres& spheres,
+                 const std::vector<oracle::points::Ball>& balls, const PointsRow& set_row,
+                 PointsStageResult& result) {
+  const std::mt19937_64 start = random;
+  for (const vdb::PointWalk walk : walks) {
+    PointsRow row = set_row;  // its counts start at zero
+    row.walk = walk_name(walk);
+    const auto scene = spheres.scene(walk);
+    row.reach = *std::max_element(scene.reach.begin(), scene.reach.end());
+    random = start;
+    check_rays(o, random, positions, scene, balls, row, result);
+    result.rows.push_back(row);
+  }
+}
+
 // The same points as the scene's PointDataGrid (its float positions, each point at its exact
 // T + s (v + w)): one uniform radius, and per-point radii from a "pscale" attribute. The
 // reference reads the grid through OpenVDB (tests/support/point_data_reference.hpp).
@@ -129,26 +148,20 @@ void run_point_data_sets(const PointsStageOptions& o, scenes::PointClusters& clu
     const vdb::PointDataRadii radii{set.uniform * voxel, set.per_point ? "pscale" : ""};
     const std::vector<oracle::points::Ball> balls =
         testing::point_data_reference_balls(*clusters.points, radii.uniform, radii.attribute);
-    const std::mt19937_64 set_random = random;  // the same rays through both lookups and walks
+    const std::mt19937_64 set_random = random;  // the same rays through both lookups
     for (const vdb::PointLookup lookup : lookups) {
       const vdb::PointDataSpheres spheres(*clusters.points, radii, lookup);
       if (spheres.error() != vdb::PointSetError::none) {
         result.setup_error = "PointDataGrid, " + set.name + ": " + vdb::describe(spheres.error());
         return;
       }
-      for (const vdb::PointWalk walk : walks) {
-        PointsRow row;
-        row.grid = "PointDataGrid";
-        row.radii = set.name;
-        row.lookup = lookup_name(lookup);
-        row.walk = walk_name(walk);
-        row.points = spheres.point_count();
-        const auto scene = spheres.scene(walk);
-        row.reach = *std::max_element(scene.reach.begin(), scene.reach.end());
-        random = set_random;
-        check_rays(o, random, clusters.positions, scene, balls, row, result);
-        result.rows.push_back(row);
-      }
+      PointsRow row;
+      row.grid = "PointDataGrid";
+      row.radii = set.name;
+      row.lookup = lookup_name(lookup);
+      row.points = spheres.point_count();
+      random = set_random;
+      check_walks(o, random, clusters.positions, spheres, balls, row, result);
     }
   }
 }
@@ -179,7 +192,7 @@ PointsStageResult run_points_stage(const PointsStageOptions& o) {
     if (sets[s].per_point)
       for (std::size_t n = 0; n < points.size(); ++n) radii.push_back(per_point_choices[random() % 6] * voxel);
     const vdb::PointRadii radius_source{sets[s].uniform * voxel, sets[s].per_point ? &radii : nullptr};
-    const std::mt19937_64 set_random = random;  // the same rays through both lookups and walks
+    const std::mt19937_64 set_random = random;  // the same rays through both lookups
     for (const vdb::PointLookup lookup : lookups) {
       const vdb::PointIndexSpheres<ScenePoints> spheres(*clusters.index, points, radius_source, lookup);
       if (spheres.error() != vdb::PointSetError::none) {
@@ -188,20 +201,13 @@ PointsStageResult run_points_stage(const PointsStageOptions& o) {
       }
       std::vector<points::Sphere> balls;
       for (std::uint64_t n = 0; n < points.size(); ++n) balls.push_back(spheres.ball(n));
-      const std::vector<oracle::points::Ball> reference = testing::reference_balls(balls);
-      for (const vdb::PointWalk walk : walks) {
-        PointsRow row;
-        row.grid = "PointIndexGrid";
-        row.radii = sets[s].name;
-        row.lookup = lookup_name(lookup);
-        row.walk = walk_name(walk);
-        row.points = points.size();
-        const auto scene = spheres.scene(walk);
-        row.reach = *std::max_element(scene.reach.begin(), scene.reach.end());
-        random = set_random;
-        check_rays(o, random, clusters.positions, scene, reference, row, result);
-        result.rows.push_back(row);
-      }
+      PointsRow row;
+      row.grid = "PointIndexGrid";
+      row.radii = sets[s].name;
+      row.lookup = lookup_name(lookup);
+      row.points = points.size();
+      random = set_random;
+      check_walks(o, random, clusters.positions, spheres, testing::reference_balls(balls), row, result);
     }
   }
   if (result.setup_error.empty()) run_point_data_sets(o, clusters, result);

@@ -90,6 +90,28 @@ TEST_P(PointIndexCases, ABallReachingIntoTheNextCellIsHit) {
   EXPECT_NEAR(hit->t, 5 - std::sqrt(0.4 * 0.4 - 0.35 * 0.35), 1e-12);  // a sanity value only
 }
 
+TEST_P(PointIndexCases, ABallFoundLaterButEnteredFirstWithinTheBestsRoundingWins) {
+  // Along x from 0: ball 0 (centre 4.25, voxel 4) is entered at 4 + 2^-50 + 2^-52, ball 1
+  // (centre 5, voxel 5) at 4 + 2^-50 + 2^-53, truly first; both round to 4 + 2^-50. Where the
+  // walk tests ball 0 first (the grid buckets' order), ball 1 is entered after the best's
+  // rounded time and before its exact one: a first hit that tests later balls only up to the
+  // best's rounded time misses it.
+  const std::vector<double> radii{0.25 - 0x1p-50 - 0x1p-52, 1 - 0x1p-50 - 0x1p-53};
+  Fixture f({{4.25, 0, 0}, {5, 0, 0}}, PointRadii{0, &radii}, GetParam());
+  ASSERT_EQ(f.spheres->error(), PointSetError::none);
+  const Ray<double> ray{{0, 0, 0}, {1, 0, 0}, 0, 10};
+  const std::optional<points::PointHit> hit = points::first_hit(f.scene(), ray);
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->id, 1u);
+  EXPECT_EQ(hit->t, 4 + 0x1p-50);
+  std::vector<std::uint64_t> order;
+  ASSERT_TRUE(points::for_each_hit(f.scene(), ray, [&](const points::PointHit& h) {
+    order.push_back(h.id);
+    return true;
+  }).ok());
+  EXPECT_EQ(order, (std::vector<std::uint64_t>{1, 0}));
+}
+
 TEST_P(PointIndexCases, EqualEntryTimesGoToTheSmallerIndex) {
   Fixture f({{3, 0.25, 0}, {-2, 0, 0}, {3, 0.25, 0}, {3, -0.25, 0}}, PointRadii{0.5}, GetParam());
   const Ray<double> ray{{0, 0, 0}, {1, 0, 0}, 0, 10};

@@ -84,7 +84,7 @@ TEST(SphereDomain, TheBallCheckOfAWalkGivesTheFullCheckOnAnAcceptedRay) {
   for (const Ray<double>& ray : accepted) {
     ASSERT_EQ(check_sphere_query(ray, Sphere{}), SphereError::none);
     for (const Sphere& ball : balls) {
-      EXPECT_EQ(detail::check_ball(ball), check_sphere_query(ray, ball))
+      EXPECT_EQ(detail::check_ball(ball, has_center_tail(ball)), check_sphere_query(ray, ball))
           << "centre " << ball.center[0] << " " << ball.center[1] << " " << ball.center[2]
           << " radius " << ball.radius;
       const SphereEntry full = sphere_entry(ray, ball);

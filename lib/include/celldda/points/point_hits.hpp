@@ -25,12 +25,14 @@
 // query one scene at once.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <optional>
 #include <vector>
 
+#include "celldda/exact/ieee.hpp"
 #include "celldda/points/grown_cells.hpp"
 #include "celldda/points/sphere_hit.hpp"
 #include "celldda/ray.hpp"
@@ -128,18 +130,23 @@ inline bool before(const Ray<double>& ray, const PointHit& a, const PointHit& b,
 
 // The walk: for each cell the reach view reports, before_cell(t_enter) (false: stop here, the
 // answer is final), then on_hit(hit) for each ball of the newly looked-into buckets that the
-// ray meets (false: stop).
-template <class ReachView, class Buckets, class BeforeCell, class OnHit>
+// ray meets (false: stop). Each ball is tested against the ray's segment up to
+// segment_end(), at most t1 and at least t0: a query that needs no hit beyond some time (the
+// first hit, once it has one) tests less.
+template <class ReachView, class Buckets, class BeforeCell, class OnHit, class SegmentEnd>
 PointQueryStatus walk(const PointScene<ReachView, Buckets>& scene, const Ray<double>& ray,
-                      SphereCounts* counts, BeforeCell&& before_cell, OnHit&& on_hit) {
+                      SphereCounts* counts, BeforeCell&& before_cell, OnHit&& on_hit,
+                      SegmentEnd&& segment_end) {
   PointQueryStatus status;
   status.ray_error = check_sphere_query(ray, Sphere{});
   if (status.ray_error != SphereError::none) return status;
   bool has_previous = false;
   Index3 previous{};
+  Ray<double> segment = ray;
   const auto test_ball = [&](std::uint64_t id, const Sphere& ball) {
     ++status.points_tested;
-    const SphereEntry entry = sphere_entry_of_valid_ray(ray, ball, counts);  // ray checked above
+    segment.t1 = segment_end();  // in [t0, t1] and in the domain: the ray checked above stays so
+    const SphereEntry entry = sphere_entry_of_valid_ray(segment, ball, counts);
     if (entry.error != SphereError::none) {
       status.point_error = entry.error;
       return false;
@@ -180,17 +187,29 @@ PointQueryStatus walk(const PointScene<ReachView, Buckets>& scene, const Ray<dou
 
 /// The first hit: the ball entered first, ties by the smaller point index, or nothing (also
 /// when `status` says the query failed). `counts` (optional) records the decisions' paths.
+///
+/// Once a best hit is known, later balls are tested up to next_up(t_best) only. A ball entered
+/// no later than the best, r1 <= r1_best exactly, is still found with the same entry: r1_best
+/// < next_up(RN(r1_best)), since a double in (RN(x), x] would be nearer x than RN(x). One
+/// entered later cannot come first. Where next_up(t_best) falls below the domain's 2^-60 in
+/// magnitude, the end is 0 (t_best < 0) or 2^-60 (t_best = 0), both beyond it.
 template <class ReachView, class Buckets>
 std::optional<PointHit> first_hit(const PointScene<ReachView, Buckets>& scene,
                                   const Ray<double>& ray, PointQueryStatus* status = nullptr,
                                   SphereCounts* counts = nullptr) {
   std::optional<PointHit> best;
+  double segment_end = ray.t1;
   const PointQueryStatus s = detail::walk(
       scene, ray, counts, [&](double t_enter) { return !(best && best->t < t_enter); },
       [&](const PointHit& hit) {
-        if (!best || detail::before(ray, hit, *best, counts)) best = hit;
+        if (best && !detail::before(ray, hit, *best, counts)) return true;
+        best = hit;
+        double beyond = exact::next_up(hit.t);
+        if (std::fabs(beyond) < domain_min) beyond = hit.t < 0 ? 0.0 : domain_min;
+        segment_end = std::min(ray.t1, beyond);
         return true;
-      });
+      },
+      [&] { return segment_end; });
   if (status != nullptr) *status = s;
   if (!s.ok()) return std::nullopt;
   return best;
@@ -207,7 +226,8 @@ std::optional<PointHit> any_hit(const PointScene<ReachView, Buckets>& scene,
       [&](const PointHit& hit) {
         found = hit;
         return false;
-      });
+      },
+      [&] { return ray.t1; });
   s.stopped = false;  // stopping at the first found is the query itself
   if (status != nullptr) *status = s;
   if (!s.ok()) return std::nullopt;
@@ -245,7 +265,8 @@ PointQueryStatus for_each_hit(const PointScene<ReachView, Buckets>& scene, const
         }
         pending[at] = hit;
         return true;
-      });
+      },
+      [&] { return ray.t1; });
   if (status.ok() && !sink_stopped) report_before(0, true);
   status.stopped = sink_stopped;
   return status;

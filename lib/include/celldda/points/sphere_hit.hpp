@@ -157,9 +157,10 @@ inline bool in_domain(double x) {
   return m == 0 || (m >= domain_min && m <= domain_max);
 }
 
-// center_tail when a tail component is not a multiple of 2^-112 or above 2^-52 |center|.
-inline SphereError center_tail_error(const Sphere& sphere) {
-  if (!has_center_tail(sphere)) return SphereError::none;
+// center_tail when a tail component is not a multiple of 2^-112 or above 2^-52 |center|;
+// `has_tail` is has_center_tail(sphere).
+inline SphereError center_tail_error(const Sphere& sphere, bool has_tail) {
+  if (!has_tail) return SphereError::none;
   for (int axis = 0; axis < 3; ++axis)
     for (double x : sphere.center_tail[axis]) {
       // |x| <= 2^-52 |center| <= 2^8 keeps x * 2^112 finite and exact (a power of two).
@@ -173,7 +174,8 @@ inline SphereError center_tail_error(const Sphere& sphere) {
 
 // check_sphere_query's answer for this ball and a ray it accepts (with any ball): the ball's
 // own reasons, in the same order. A walk checks its ray once and then each ball with this.
-inline SphereError check_ball(const Sphere& sphere) {
+// `has_tail` is has_center_tail(sphere), which the caller asks once for all its uses.
+inline SphereError check_ball(const Sphere& sphere, bool has_tail) {
   for (double x : sphere.center)
     if (!std::isfinite(x)) return SphereError::non_finite;
   if (!std::isfinite(sphere.radius)) return SphereError::non_finite;
@@ -181,7 +183,7 @@ inline SphereError check_ball(const Sphere& sphere) {
   for (double x : sphere.center)
     if (!in_domain(x)) return SphereError::outside_domain;
   if (!in_domain(sphere.radius)) return SphereError::outside_domain;
-  return center_tail_error(sphere);
+  return center_tail_error(sphere, has_tail);
 }
 
 }  // namespace detail
@@ -203,7 +205,7 @@ inline SphereError check_sphere_query(const Ray<double>& ray, const Sphere& sphe
     if (!detail::in_domain(x)) return SphereError::outside_domain;
   if (!detail::in_domain(ray.t0) || !detail::in_domain(ray.t1) || !detail::in_domain(sphere.radius))
     return SphereError::outside_domain;
-  return detail::center_tail_error(sphere);
+  return detail::center_tail_error(sphere, has_center_tail(sphere));
 }
 
 /// A radius whose ball about the double `center` holds the sphere's ball: the radius plus every
@@ -222,7 +224,9 @@ namespace detail {
 
 /// One ray and one ball: the inputs of every polynomial below.
 struct Query {
-  Query(const Ray<double>& r, const Sphere& s) : ray(r), sphere(s), has_tail(has_center_tail(s)) {}
+  Query(const Ray<double>& r, const Sphere& s) : Query(r, s, has_center_tail(s)) {}
+  /// With has_center_tail(s) already known.
+  Query(const Ray<double>& r, const Sphere& s, bool tail) : ray(r), sphere(s), has_tail(tail) {}
 
   const Ray<double>& ray;
   const Sphere& sphere;
@@ -546,13 +550,15 @@ CELLDDA_COLD inline int compare_roots(const Query& qa, const Query& qb, SphereCo
 inline SphereEntry sphere_entry_of_valid_ray(const Ray<double>& ray, const Sphere& sphere,
                                              SphereCounts* counts) {
   SphereEntry entry;
-  entry.error = check_ball(sphere);
+  const bool has_tail = has_center_tail(sphere);  // asked once: a scan of twelve doubles
+  entry.error = check_ball(sphere, has_tail);
   if (entry.error != SphereError::none) return entry;
-  if (box_surely_missed(ray, sphere.center, enclosing_radius(sphere))) {  // most balls a walk tests
+  const double reach = has_tail ? enclosing_radius(sphere) : sphere.radius;
+  if (box_surely_missed(ray, sphere.center, reach)) {  // most balls a walk tests
     if (counts) ++counts->box_rejections;
     return entry;
   }
-  const detail::Query q{ray, sphere};
+  const detail::Query q{ray, sphere, has_tail};
   if (detail::excess_sign(q, ray.t0, 0, counts) <= 0) {
     entry.hit = entry.inside_at_t0 = true;
     entry.t = ray.t0;
