@@ -242,6 +242,10 @@ TEST(PointIndexWalkChoice, TheAutomaticWalkIsFlatWhereTheLeavesFillTheirBox) {
                PointRadii{0.25});
   EXPECT_DOUBLE_EQ(most.spheres->leaf_fill(), 8.0 / 9);
   EXPECT_EQ(most.spheres->scene().walk, points::CellWalk::flat);
+  // Five leaves of a 2 x 2 x 2 block: below the limit of 3/4, where the tree walk is the faster.
+  Fixture five({{1, 1, 1}, {9, 1, 1}, {1, 9, 1}, {9, 9, 1}, {1, 1, 9}}, PointRadii{0.25});
+  EXPECT_DOUBLE_EQ(five.spheres->leaf_fill(), 5.0 / 8);
+  EXPECT_EQ(five.spheres->scene().walk, points::CellWalk::tree);
   // Asked for, either walk is given.
   EXPECT_EQ(full.spheres->scene(PointWalk::tree).walk, points::CellWalk::tree);
   EXPECT_EQ(apart.spheres->scene(PointWalk::flat).walk, points::CellWalk::flat);

@@ -54,16 +54,18 @@ enum class PointLookup : std::uint8_t {
 /// Which cells the queries of scene() walk (celldda/points/point_hits.hpp's CellWalk); the
 /// answers are the same either way.
 enum class PointWalk : std::uint8_t {
-  automatic,  ///< flat where the reach tree's leaves fill at least half of their box, else tree
+  automatic,  ///< flat where the reach tree's leaves fill at least 3/4 of their box, else tree
   tree,       ///< the reach tree's hierarchy, its empty blocks skipped
   flat,       ///< every cell of the ray in the reach tree's active box, no descents
 };
 
 /// The automatic walk's limit: flat when the reach tree's leaves are at least this share of the
-/// leaf-sized blocks of their bounding box. There most rays cross leaf after leaf, and a flat
-/// step costs less than the descents and block steps the hierarchy pays to skip the few gaps
-/// (celldda-bench-points measures both on its scenes, whose boxes are full).
-inline constexpr double min_leaf_fill_for_flat_walk = 0.5;
+/// leaf-sized blocks of their bounding box. Where the box is that full, most rays cross leaf after
+/// leaf, and a flat step costs less than the descents and block steps the hierarchy pays to skip
+/// the few gaps. Measured in callgrind on ball lists of 10^5 balls of radius 1/2 in leaves drawn
+/// at random (first hits, instructions a ray, flat against tree): fill 1.0 -18%, 0.81 -3%,
+/// 0.61 +6%, 0.34 +25%, 0.23 +29%: the two cross near 3/4.
+inline constexpr double min_leaf_fill_for_flat_walk = 0.75;
 
 /// The automatic lookup's limit: listings a point on average (a box of 3 x 3 x 3 cells).
 inline constexpr double max_listings_per_point = 27;
