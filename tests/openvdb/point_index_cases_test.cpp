@@ -6,8 +6,8 @@
 #include <cmath>
 #include <cstdint>
 #include <optional>
-#include <string>
 #include <ostream>
+#include <string>
 #include <vector>
 
 #include <openvdb/openvdb.h>

@@ -133,7 +133,8 @@ class PointSetBase {
   /// reach tree with Claim 1's reach, or, for ball lists, their cells with a reach of zero;
   /// through its hierarchy or flat, as `walk` says.
   points::PointScene<ReachView, Derived> scene(PointWalk walk = PointWalk::automatic) const {
-    const bool flat = walk == PointWalk::flat || (walk == PointWalk::automatic && leaf_fill_ >= min_leaf_fill_for_flat_walk);
+    const bool flat = walk == PointWalk::flat ||
+                      (walk == PointWalk::automatic && leaf_fill_ >= min_leaf_fill_for_flat_walk);
     return {*reach_view_, static_cast<const Derived&>(*this), map_, walk_reach_,
             flat ? points::CellWalk::flat : points::CellWalk::tree};
   }

@@ -330,14 +330,19 @@ inline int slope_sign(const Query& q, double x, double h, SphereCounts* counts,
                     counts, first);
 }
 
-/// sign(x + h - r1) by (*), given D >= 0. f > 0 with g == 0 would put the vertex outside the
-/// ball, which D >= 0 excludes.
+/// sign(x - r1) by (*) from f = sign f(x) >= 0 and g = sign g(x), given D >= 0 (where f < 0
+/// the side is +1 without g). f > 0 with g == 0 would put the vertex outside the ball, which
+/// D >= 0 excludes.
+inline int side_of_signs(int f, int g) {
+  if (f > 0) return g > 0 ? 1 : -1;
+  return g > 0 ? 1 : 0;
+}
+
+/// sign(x + h - r1) by (*), given D >= 0.
 inline int side_of_entry(const Query& q, double x, double h, SphereCounts* counts) {
   const int f = excess_sign(q, x, h, counts, FirstFilter::double_double);
   if (f < 0) return 1;
-  const int g = slope_sign(q, x, h, counts, FirstFilter::double_double);
-  if (f > 0) return g > 0 ? 1 : -1;
-  return g > 0 ? 1 : 0;
+  return side_of_signs(f, slope_sign(q, x, h, counts, FirstFilter::double_double));
 }
 
 /// side_of_entry where side_near's bounds could not decide: counted, out of line.
@@ -384,8 +389,7 @@ inline int side_near(const Query& q, const EntryNeighbourhood& around, double x,
   if (f < 0) return 1;
   const int g = (around.g + delta * around.a).sign();
   if (g == F::undecided) return side_fallback(q, x, h, counts);
-  if (f > 0) return g > 0 ? 1 : -1;
-  return g > 0 ? 1 : 0;
+  return side_of_signs(f, g);
 }
 
 /// A double near r1 in [lo, hi]: the stable root formula in double, then one Newton step on
