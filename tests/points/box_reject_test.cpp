@@ -1,13 +1,15 @@
 // box_reject.hpp: the quick bounding-box refusal never refuses a ball the segment meets (every
 // refusal checked against the CORE reference, on near misses built to graze the box and the
 // ball), does refuse the clear misses a walk tests most, and leaves boxes the segment meets to
-// the exact path.
+// the exact path; the ends it settles for that path (sphere_hit.hpp) never change an answer.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <random>
+#include <utility>
+#include <vector>
 
 #include "celldda/points/box_reject.hpp"
 #include "celldda/points/sphere_hit.hpp"
@@ -91,10 +93,91 @@ TEST(BoxReject, SphereEntryCountsItsRefusals) {
   EXPECT_FALSE(far.hit);
   EXPECT_EQ(counts.box_rejections, 1u);
   EXPECT_EQ(counts.sign_tests, 0u);  // the exact path never ran
+  // The segment [0, 10] starts and ends outside the box (z in [0, 2] for t in [5, 7]): only
+  // D's sign is asked.
   const SphereEntry corner = sphere_entry(Ray<double>{{1.9, 1.9, -5}, {0, 0, 1}, 0, 10}, Sphere{{1, 1, 1}, 1}, &counts);
   EXPECT_FALSE(corner.hit);
   EXPECT_EQ(counts.box_rejections, 1u);
-  EXPECT_GT(counts.sign_tests, 0u);
+  EXPECT_EQ(counts.sign_tests, 1u);
+  EXPECT_EQ(counts.box_settled_ends, 2u);
+  // Starting in the box at t = 6 (z = 1): the signs at t0 are asked, not those at t1.
+  const SphereEntry inside = sphere_entry(Ray<double>{{1.5, 1, -5}, {0, 0, 1}, 6, 10}, Sphere{{1, 1, 1}, 1}, &counts);
+  EXPECT_TRUE(inside.hit && inside.inside_at_t0);
+  EXPECT_EQ(counts.sign_tests, 2u);
+  EXPECT_EQ(counts.box_settled_ends, 3u);
+}
+
+// The signs an end outside the box settles: segments whose ends lie a few ulps from the box's
+// faces and from the ball's surface, either side, where a wrong settlement would show. Every
+// answer is checked against the CORE reference (hit, start inside, the rounded entry), and
+// both kinds of end, settled and asked, are met many times.
+TEST(BoxReject, SettledEndsNeverChangeAnAnswer) {
+  const std::uint64_t seed = 20261222;
+  std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  std::uniform_int_distribution<int> exponent(-30, 40), ulps(-4, 4);
+  SphereCounts counts;
+  std::uint64_t hits = 0, queries = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const double scale = std::ldexp(1.0, exponent(random));
+    const Sphere ball{{unit(random) * scale, unit(random) * scale, unit(random) * scale},
+                      (1 + unit(random)) * scale / 4};
+    Ray<double> ray{};
+    std::array<double, 3> target{};
+    for (int a = 0; a < 3; ++a) {
+      target[a] = ball.center[a] + unit(random) * 1.2 * ball.radius;
+      ray.origin[a] = target[a] + unit(random) * 4 * scale;
+      ray.direction[a] = target[a] - ray.origin[a];
+    }
+    // Times where the line crosses the box's faces and the ball's surface (to double precision),
+    // moved by a few ulps: each end is one of them, or 0 or 2, beyond the box.
+    std::vector<double> near{0, 2};
+    for (int a = 0; a < 3; ++a)
+      for (double side : {-1.0, 1.0})
+        near.push_back((ball.center[a] + side * ball.radius - ray.origin[a]) / ray.direction[a]);
+    ray.t0 = 0;
+    ray.t1 = 2;
+    if (check_sphere_query(ray, ball) != SphereError::none) continue;
+    const oracle::points::Ball reference{ball.center, ball.radius};
+    if (oracle::points::ball_meets_segment(ray, reference)) {
+      // The entry, and the exit 2 v - entry about the vertex v = d . (c - o) / d . d.
+      const double entry = oracle::points::approximate_entry_time(ray, reference);
+      double dc = 0, dd = 0;
+      for (int a = 0; a < 3; ++a) {
+        dc += ray.direction[a] * (ball.center[a] - ray.origin[a]);
+        dd += ray.direction[a] * ray.direction[a];
+      }
+      near.push_back(entry);
+      near.push_back(2 * dc / dd - entry);
+    }
+    const auto nudged = [&](double t) {
+      for (int n = ulps(random); n != 0; n += n > 0 ? -1 : 1)
+        t = n > 0 ? std::nextafter(t, 3.0) : std::nextafter(t, -3.0);
+      return t;
+    };
+    double t0 = nudged(near[random() % near.size()]), t1 = nudged(near[random() % near.size()]);
+    if (t0 > t1) std::swap(t0, t1);
+    ray.t0 = t0;
+    ray.t1 = t1;
+    if (check_sphere_query(ray, ball) != SphereError::none) continue;
+    ++queries;
+    const SphereEntry e = sphere_entry(ray, ball, &counts);
+    const bool meets = oracle::points::ball_meets_segment(ray, reference);
+    ASSERT_EQ(e.hit, meets) << "query " << i;
+    if (!meets) continue;
+    ++hits;
+    const Ray<double> start{ray.origin, ray.direction, ray.t0, ray.t0};
+    ASSERT_EQ(e.inside_at_t0, oracle::points::ball_meets_segment(start, reference)) << "query " << i;
+    ASSERT_TRUE(oracle::points::is_rounded_entry_time(ray, reference, e.t)) << "query " << i;
+  }
+  std::printf("%llu queries, %llu hits, %llu ends settled, %llu signs asked\n",
+              static_cast<unsigned long long>(queries), static_cast<unsigned long long>(hits),
+              static_cast<unsigned long long>(counts.box_settled_ends),
+              static_cast<unsigned long long>(counts.sign_tests));
+  EXPECT_GT(hits, 2000u);
+  EXPECT_GT(counts.box_settled_ends, 5000u);
+  EXPECT_GT(counts.sign_tests, counts.box_settled_ends / 4);  // ends near the box are asked too
 }
 
 }  // namespace

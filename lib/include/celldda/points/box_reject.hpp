@@ -1,7 +1,10 @@
-// A quick sufficient test that a ball misses a ray's segment: the segment misses the ball's
-// bounding box, decided in plain double with enclosing error bounds (the slab method of Kay and
-// Kajiya, 1986, with each slab's time interval widened by its rounding bound). It never
-// rejects a ball the segment meets; what it cannot reject goes to sphere_entry's exact path.
+// The ray's line against a ball's bounding box in plain double with enclosing error bounds (the
+// slab method of Kay and Kajiya, 1986, with each slab's time interval widened by its rounding
+// bound): times `enter` <= T_in and `leave` >= T_out around the exact interval [T_in, T_out]
+// in which the line is in the closed box. A quick sufficient test that a ball misses a ray's
+// segment follows (the segment misses the box); it never rejects a ball the segment meets, and
+// what it cannot reject goes to sphere_entry's exact path, which also takes from the times
+// which ends of the segment lie surely outside the box (sphere_hit.hpp).
 //
 // For an axis with d_a != 0, the segment is inside the slab [c_a - r, c_a + r] for t between
 // (c_a - r - o_a) / d_a and (c_a + r - o_a) / d_a. Each is computed as fl(fl(fl(c_a -+ r) - o_a)
@@ -20,36 +23,61 @@
 // For an axis with d_a == 0, the segment stays at o_a: it misses the slab when |o_a - c_a| > r.
 // g = fl(|o_a - c_a|) is at most (1 + u) |o_a - c_a|, so fl(g (1 - 2^-52)) <= g (1 - 2^-52)(1 + u)
 // <= (1 - u) g <= |o_a - c_a|, and fl(g (1 - 2^-52)) > r proves the miss.
-// The widened intervals enclose the exact ones, so an empty intersection of them and [t0, t1]
-// (compared exactly, as doubles) proves the exact intersection empty.
+// The widened intervals enclose the exact ones, so their intersection [enter, leave] encloses
+// [T_in, T_out], and an empty intersection of it and [t0, t1] (compared exactly, as doubles)
+// proves the exact intersection empty.
 #pragma once
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "celldda/ray.hpp"
 
 namespace celldda::points {
+
+/// Where the ray's line (every t, not only [t0, t1]) is in a ball's closed bounding box.
+struct BoxTimes {
+  /// An axis with d == 0 whose coordinate is surely outside the box's slab: the line misses.
+  bool beside = false;
+  /// At most the exact time T_in at which the line enters the box (-inf: no axis bounds it).
+  double enter = -std::numeric_limits<double>::infinity();
+  /// At least the exact time T_out at which it leaves (+inf: no axis bounds it).
+  double leave = std::numeric_limits<double>::infinity();
+};
+
+/// The line's times in the box of the ball about `center` of `radius` (the header's
+/// derivation). The inputs must be in sphere_hit.hpp's domain.
+inline BoxTimes box_times(const Ray<double>& ray, const std::array<double, 3>& center,
+                          double radius) {
+  BoxTimes box;
+  for (int a = 0; a < 3; ++a) {
+    const double o = ray.origin[a], d = ray.direction[a], c = center[a], r = radius;
+    if (d == 0) {
+      box.beside = box.beside || std::fabs(o - c) * (1 - 0x1p-52) > r;
+      continue;
+    }
+    const double widening = (std::fabs(c) + r + std::fabs(o)) * 0x1p-50 / std::fabs(d);
+    const double enter = (c - r - o) / d, leave = (c + r - o) / d;
+    box.enter = std::max(box.enter, std::min(enter, leave) - widening);
+    box.leave = std::min(box.leave, std::max(enter, leave) + widening);
+  }
+  return box;
+}
+
+/// True only when the segment t in [t0, t1] surely misses the box of `box`: false says
+/// nothing.
+inline bool box_surely_missed(const Ray<double>& ray, const BoxTimes& box) {
+  return box.beside || std::max(ray.t0, box.enter) > std::min(ray.t1, box.leave);
+}
 
 /// True only when the segment o + t d, t in [t0, t1], surely misses the closed ball: its
 /// bounding box is missed even after widening every rounded bound (the header's derivation).
 /// False says nothing. The inputs must be in sphere_hit.hpp's domain.
 inline bool box_surely_missed(const Ray<double>& ray, const std::array<double, 3>& center,
                               double radius) {
-  double t_lo = ray.t0, t_hi = ray.t1;
-  for (int a = 0; a < 3; ++a) {
-    const double o = ray.origin[a], d = ray.direction[a], c = center[a], r = radius;
-    if (d == 0) {
-      if (std::fabs(o - c) * (1 - 0x1p-52) > r) return true;
-      continue;
-    }
-    const double widening = (std::fabs(c) + r + std::fabs(o)) * 0x1p-50 / std::fabs(d);
-    const double enter = (c - r - o) / d, leave = (c + r - o) / d;
-    t_lo = std::max(t_lo, std::min(enter, leave) - widening);
-    t_hi = std::min(t_hi, std::max(enter, leave) + widening);
-  }
-  return t_lo > t_hi;
+  return box_surely_missed(ray, box_times(ray, center, radius));
 }
 
 }  // namespace celldda::points

@@ -126,6 +126,7 @@ struct SphereCounts {
   std::uint64_t orders = 0;             ///< entry times compared
   std::uint64_t order_algebraic = 0;    ///< ... of which equal rounded times needed the exact order
   std::uint64_t box_rejections = 0;     ///< balls whose bounding box the segment surely misses
+  std::uint64_t box_settled_ends = 0;   ///< ends t0, t1 surely outside the box: their signs skipped
 
   SphereCounts& operator+=(const SphereCounts& o) {
     sign_tests += o.sign_tests;
@@ -138,6 +139,7 @@ struct SphereCounts {
     orders += o.orders;
     order_algebraic += o.order_algebraic;
     box_rejections += o.box_rejections;
+    box_settled_ends += o.box_settled_ends;
     return *this;
   }
 };
@@ -558,23 +560,36 @@ inline SphereEntry sphere_entry_of_valid_ray(const Ray<double>& ray, const Spher
   entry.error = check_ball(sphere, has_tail);
   if (entry.error != SphereError::none) return entry;
   const double reach = has_tail ? enclosing_radius(sphere) : sphere.radius;
-  if (box_surely_missed(ray, sphere.center, reach)) {  // most balls a walk tests
+  const BoxTimes box = box_times(ray, sphere.center, reach);
+  if (box_surely_missed(ray, box)) {  // most balls a walk tests
     if (counts) ++counts->box_rejections;
     return entry;
   }
+  // An end outside the box settles its signs (most balls the box does not refuse: a walk's
+  // segment starts and ends far from them). The ball's points on the line lie in its box, in
+  // [T_in, T_out], so r1 >= T_in when D >= 0. t0 < enter <= T_in puts o + t0 d outside the
+  // box, so f(t0) > 0, and, when D >= 0, t0 < r1, so g(t0) < 0 by (*): of the three signs
+  // that decide at t0 only D's is left. leave < t1 gives r1 <= T_out < t1 when D >= 0: the
+  // signs at t1 would say t1 >= r1, and are not needed.
+  const bool starts_outside = ray.t0 < box.enter;
+  const bool ends_outside = box.leave < ray.t1;
+  if (counts) counts->box_settled_ends += static_cast<unsigned>(starts_outside) + ends_outside;
   const detail::Query q{ray, sphere, has_tail};
-  if (detail::excess_sign(q, ray.t0, 0, counts) <= 0) {
-    entry.hit = entry.inside_at_t0 = true;
-    entry.t = ray.t0;
-    return entry;
+  if (!starts_outside) {
+    if (detail::excess_sign(q, ray.t0, 0, counts) <= 0) {
+      entry.hit = entry.inside_at_t0 = true;
+      entry.t = ray.t0;
+      return entry;
+    }
+    // f(t0) > 0 and g(t0) >= 0: t0 lies beyond the ball (or there is none).
+    if (detail::slope_sign(q, ray.t0, 0, counts) >= 0) return entry;
   }
-  // f(t0) > 0 and g(t0) >= 0: t0 lies beyond the ball (or there is none).
-  if (detail::slope_sign(q, ray.t0, 0, counts) >= 0) return entry;
   const int disc = detail::exact_sign(
       [&](auto zero) { return detail::discriminant<decltype(zero)>(q); }, counts);
   if (disc < 0) return entry;
   // Now t0 < r1: hit iff t1 >= r1, by (*).
-  if (detail::excess_sign(q, ray.t1, 0, counts) > 0 && detail::slope_sign(q, ray.t1, 0, counts) < 0)
+  if (!ends_outside && detail::excess_sign(q, ray.t1, 0, counts) > 0 &&
+      detail::slope_sign(q, ray.t1, 0, counts) < 0)
     return entry;
   entry.hit = true;
   entry.t = detail::round_entry(q, counts);
@@ -586,7 +601,8 @@ inline SphereEntry sphere_entry_of_valid_ray(const Ray<double>& ray, const Spher
 /// Whether the closed ball meets the ray's points for t in [t0, t1] (tangent rays meet it),
 /// and if so where it enters: t0 when the ray starts inside, else RN(r1) (correctly rounded,
 /// ties to even). The decisions are exact; `counts` (optional) records their paths. A ball
-/// whose bounding box the segment surely misses (box_reject.hpp) is refused first, in double.
+/// whose bounding box the segment surely misses (box_reject.hpp) is refused first, in double,
+/// and an end of the segment surely outside the box needs no sign of its own.
 inline SphereEntry sphere_entry(const Ray<double>& ray, const Sphere& sphere,
                                 SphereCounts* counts = nullptr) {
   SphereEntry entry;
