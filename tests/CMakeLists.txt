@@ -63,3 +63,15 @@ add_test(NAME allocation.tree_queries_zero_per_ray COMMAND celldda_tree_allocati
 
 # Zero heap allocations per step, in every mode (bench/allocation_test.cpp).
 include(${PROJECT_SOURCE_DIR}/bench/allocation_test.cmake)
+
+# Every mutant of tests/mutants/ still applies to lib/ as it is now: scripts/mutants reports one
+# that does not as an error, so a change to lib/ must carry its mutants along.
+find_program(CELLDDA_GIT git)
+if(CELLDDA_GIT)
+  add_test(NAME mutants.every_patch_applies
+           COMMAND sh -c "status=0; for p in tests/mutants/*.patch; do \"$0\" apply --check \"$p\" || { echo \"does not apply: $p\"; status=1; }; done; exit $status"
+                   ${CELLDDA_GIT}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+else()
+  message(STATUS "git not found: the test that every mutant applies is not built")
+endif()

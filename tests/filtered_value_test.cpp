@@ -11,6 +11,7 @@
 #include <limits>
 #include <random>
 
+#include "celldda/exact/bounded_double.hpp"
 #include "celldda/exact/error_free.hpp"
 #include "celldda/exact/expansion.hpp"
 #include "celldda/exact/filtered_value.hpp"
@@ -41,7 +42,7 @@ TEST(FilteredValue, ProductsOfExactPairsBoundTheirOwnRoundings) {
   std::mt19937_64 random(seed);
   std::uniform_real_distribution<double> unit(1, 2);
   std::uniform_int_distribution<int> delta_exponent(-160, -40);
-  int decided_nonzero = 0, undecided = 0;
+  int decided_nonzero = 0, undecided = 0, rounded_decided_nonzero = 0;
   for (int i = 0; i < 20000; ++i) {
     const double a_hi = unit(random), b_hi = unit(random);
     const double a_lo = unit(random) * 0x1p-60, b_lo = -unit(random) * 0x1p-58;
@@ -61,9 +62,25 @@ TEST(FilteredValue, ProductsOfExactPairsBoundTheirOwnRoundings) {
         << ", delta " << delta << ": filter " << sign;
     decided_nonzero += sign == sign_of(delta) && delta != 0;
     undecided += sign == FilteredValue::undecided;
+    const int rounded = filtered.bounded().sign();  // the value rounded to one double
+    ASSERT_TRUE(rounded == sign_of(delta) || rounded == BoundedDouble::undecided)
+        << std::hexfloat << a_hi << " + " << a_lo << " times " << b_hi << " + " << b_lo
+        << ", delta " << delta << ": rounded " << rounded;
+    rounded_decided_nonzero += rounded == sign_of(delta) && delta != 0;
   }
   EXPECT_GT(decided_nonzero, 1000);
   EXPECT_GT(undecided, 1000);
+  EXPECT_GT(rounded_decided_nonzero, 1000);
+}
+
+// hi + lo = 1 + 2^-60 rounds to 1: the rounded value's bound must cover the 2^-60 dropped.
+// (1 + 2^-60) - 1 - 2^-70 is positive, its estimate -2^-70.
+TEST(FilteredValue, RoundedToOneDoubleItsBoundCoversTheRounding) {
+  const BoundedDouble rest =
+      FilteredValue(1, 0x1p-60).bounded() - BoundedDouble(1) - BoundedDouble(0x1p-70);
+  EXPECT_EQ(rest.estimate(), -0x1p-70);
+  EXPECT_EQ(rest.sign(), BoundedDouble::undecided);  // -1 would be wrong
+  EXPECT_EQ((FilteredValue(3, -0x1p-60).bounded() - BoundedDouble(2)).sign(), 1);
 }
 
 }  // namespace

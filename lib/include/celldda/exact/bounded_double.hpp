@@ -55,12 +55,18 @@ class BoundedDouble {
                             a.err_ * b.err_ + unit * std::fabs(p)));
   }
 
+  /// v within err of the exact value, as the caller has proved (FilteredValue::bounded()).
+  static BoundedDouble within(double value, double err) { return bounded(value, err); }
+
   /// The sign of the exact value (-1, 0, +1) when the bound proves it, else `undecided`:
   /// |x - v| <= err < |v| gives x the sign of v; with err == 0, x is v.
   int sign() const {
     if (err_ == 0 || std::fabs(value_) > err_) return (value_ > 0) - (value_ < 0);
     return undecided;
   }
+
+  /// v: an estimate of the exact value.
+  double estimate() const { return value_; }
 
  private:
   static constexpr double unit = 0x1p-53;

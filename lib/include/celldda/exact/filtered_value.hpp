@@ -27,6 +27,7 @@
 
 #include <cmath>
 
+#include "celldda/exact/bounded_double.hpp"
 #include "celldda/exact/error_free.hpp"
 
 namespace celldda::exact {
@@ -47,7 +48,7 @@ class FilteredValue {
     lo_ = s.lo;
   }
 
-  friend FilteredValue operator+(const FilteredValue& a, const FilteredValue& b) {
+  friend CELLDDA_HOT_INLINE FilteredValue operator+(const FilteredValue& a, const FilteredValue& b) {
     const TwoTerm s = two_sum(a.hi_, b.hi_);
     const double lows = a.lo_ + b.lo_;  // rounded: u |lows|
     const double low = lows + s.lo;     // rounded: u |low|
@@ -55,15 +56,15 @@ class FilteredValue {
     return {r, widen(a.err_ + b.err_ + unit * (std::fabs(lows) + std::fabs(low)))};
   }
 
-  friend FilteredValue operator-(const FilteredValue& a) { return {{-a.hi_, -a.lo_}, a.err_}; }
+  friend CELLDDA_HOT_INLINE FilteredValue operator-(const FilteredValue& a) { return {{-a.hi_, -a.lo_}, a.err_}; }
 
-  friend FilteredValue operator-(const FilteredValue& a, const FilteredValue& b) {
+  friend CELLDDA_HOT_INLINE FilteredValue operator-(const FilteredValue& a, const FilteredValue& b) {
     return a + (-b);
   }
 
   // (a + da)(b + db) = ab + a db + b da + da db with |da| <= a.err, |db| <= b.err; ab is
   // hi_a hi_b (exact, two_product) + the cross terms, whose five roundings are bounded each.
-  friend FilteredValue operator*(const FilteredValue& a, const FilteredValue& b) {
+  friend CELLDDA_HOT_INLINE FilteredValue operator*(const FilteredValue& a, const FilteredValue& b) {
     const TwoTerm p = two_product(a.hi_, b.hi_);
     const double x = a.hi_ * b.lo_, y = a.lo_ * b.hi_, z = a.lo_ * b.lo_;
     const double xy = x + y;
@@ -87,6 +88,14 @@ class FilteredValue {
 
   /// hi + lo rounded: an estimate of the exact value.
   double estimate() const { return hi_; }
+
+  /// The value rounded to one double, v = fl(hi + lo), for the cheaper filter: |x - v| <=
+  /// err + |v - (hi + lo)| <= err + u |v|, and widen() makes the bound computed in double (two
+  /// roundings) at least that, as in the header.
+  BoundedDouble bounded() const {
+    const double v = hi_ + lo_;
+    return BoundedDouble::within(v, widen(err_ + unit * std::fabs(v)));
+  }
 
  private:
   static constexpr double unit = 0x1p-53;

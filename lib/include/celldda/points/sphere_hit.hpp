@@ -77,11 +77,14 @@ struct Sphere {
 };
 
 /// True when some axis's centre is not the double `center` alone.
+/// Every ball a walk tests asks this, so the twelve doubles' bits are or-ed, which compiles to
+/// a few vector instructions, rather than compared one by one: x != 0 (a NaN included) exactly
+/// when a bit other than the sign is set.
 inline bool has_center_tail(const Sphere& sphere) {
+  std::uint64_t bits = 0;
   for (const auto& tail : sphere.center_tail)
-    for (double x : tail)
-      if (x != 0) return true;
-  return false;
+    for (double x : tail) bits |= exact::to_bits(x);
+  return (bits << 1) != 0;
 }
 
 /// Why a ray/sphere query cannot be decided. `none` means it can.
@@ -154,9 +157,15 @@ struct SphereEntry {
 
 namespace detail {
 
+// On the bits, as every ball a walk tests asks it four times: a double's bits without the sign
+// are ordered as its magnitude (infinities and NaNs above every finite value), and 2^k's are
+// (1023 + k) << 52, so one unsigned comparison tests |x| in [2^-60, 2^60].
 inline bool in_domain(double x) {
-  const double m = std::fabs(x);
-  return m == 0 || (m >= domain_min && m <= domain_max);
+  constexpr std::uint64_t lowest = std::uint64_t{1023 - 60} << 52;   // domain_min's bits
+  constexpr std::uint64_t highest = std::uint64_t{1023 + 60} << 52;  // domain_max's
+  static_assert(domain_min == 0x1p-60 && domain_max == 0x1p60, "the bits above are these");
+  const std::uint64_t magnitude = exact::to_bits(x) << 1 >> 1;
+  return (magnitude == 0) | (magnitude - lowest <= highest - lowest);
 }
 
 // center_tail when a tail component is not a multiple of 2^-112 or above 2^-52 |center|;
@@ -178,6 +187,12 @@ inline SphereError center_tail_error(const Sphere& sphere, bool has_tail) {
 // own reasons, in the same order. A walk checks its ray once and then each ball with this.
 // `has_tail` is has_center_tail(sphere), which the caller asks once for all its uses.
 inline SphereError check_ball(const Sphere& sphere, bool has_tail) {
+  // The common case first, without a branch per value: in_domain is false for an infinity and
+  // a NaN, so four values in the domain and a radius not below 0 leave only the tail to check.
+  const bool accepted = in_domain(sphere.center[0]) & in_domain(sphere.center[1]) &
+                        in_domain(sphere.center[2]) & in_domain(sphere.radius) &
+                        (sphere.radius >= 0);
+  if (accepted) return center_tail_error(sphere, has_tail);
   for (double x : sphere.center)
     if (!std::isfinite(x)) return SphereError::non_finite;
   if (!std::isfinite(sphere.radius)) return SphereError::non_finite;
@@ -279,15 +294,15 @@ N half_linear(const Query& q) {  // B
 }
 
 template <class N>
-N discriminant(const Query& q) {  // D = B^2 - A C
-  N a{}, c = -(N(q.sphere.radius) * N(q.sphere.radius));
+N discriminant(const Query& q) {  // D = B^2 - A C, each axis's c - o formed once for B and C
+  N a{}, b{}, c = -(N(q.sphere.radius) * N(q.sphere.radius));
   for (int axis = 0; axis < 3; ++axis) {
     const N d(q.ray.direction[axis]);
     const N e = center_of<N>(q, axis) - N(q.ray.origin[axis]);
     a = a + d * d;
+    b = b + d * e;
     c = c + e * e;
   }
-  const N b = half_linear<N>(q);
   return b * b - a * c;
 }
 
@@ -356,41 +371,54 @@ CELLDDA_COLD inline int side_fallback(const Query& q, double x, double h, Sphere
 /// The smallest nonzero |r1| (the root floor above).
 inline constexpr double root_floor = 0x1p-350;
 
-/// f, g and A = d . d at a double x0 in double-double, from which the signs side_of_entry
-/// takes at any point x0 + delta near x0 follow in a few operations instead of a new
-/// evaluation of each polynomial, by the Taylor form of the quadratic (exact in real
-/// arithmetic):
+/// f, g and A = d . d at a double x0, from which the signs side_of_entry takes at any point
+/// x0 + delta near x0 follow in a few operations instead of a new evaluation of each
+/// polynomial, by the Taylor form of the quadratic (exact in real arithmetic):
 ///     f(x0 + delta) = f(x0) + 2 delta g(x0) + delta^2 A,   g(x0 + delta) = g(x0) + delta A.
-/// delta = (x - x0) + h is held exactly (x - x0 by two_sum, h a half gap). The quanta stay
-/// within the header's: x0 and x are doubles of magnitude at least root_floor, so delta's parts
-/// are multiples of 2^-404; f(x0)'s terms are multiples of 2^-1028 and g(x0)'s of 2^-626, A's
-/// of 2^-224, so delta^2 A and delta g(x0) are multiples of 2^-1032, and every product's
-/// operands have quanta whose product is at least that.
+/// f(x0) is the small difference of large terms (x0 is near r1), so it is evaluated in
+/// double-double and only then rounded to one double with its bound (BoundedDouble, as g and
+/// A): its relative error is then about u, while plain double would err by u times the terms.
+/// The Taylor form itself is evaluated in plain double: at a midpoint beside r1, f(x0) and
+/// 2 delta g(x0) cancel to about |g| |x0 + delta - r1|, which its bound exceeds only when the
+/// midpoint lies within a few roundings of r1 (side_near's fallback then evaluates directly).
+/// delta = (x - x0) + h (x - x0 by two_sum, h a half gap). The quanta stay within the
+/// header's: x0 and x are doubles of magnitude at least root_floor, so delta's parts are
+/// multiples of 2^-404; f(x0)'s terms are multiples of 2^-1028 and g(x0)'s of 2^-626, A's of
+/// 2^-224, and so are their roundings, so delta^2 A and delta g(x0) are multiples of 2^-1032,
+/// and every product's operands have quanta whose product is at least that.
 struct EntryNeighbourhood {
   double x0 = 0;
-  exact::FilteredValue f, g, a;
+  exact::BoundedDouble f, g, a;
 };
 
+/// f and g are excess() and slope() at x0, term for term, each axis's o + x0 d - c formed once
+/// for both.
 inline EntryNeighbourhood neighbourhood_of(const Query& q, double x0) {
   using F = exact::FilteredValue;
-  F a{};
-  for (int axis = 0; axis < 3; ++axis) a = a + F(q.ray.direction[axis]) * F(q.ray.direction[axis]);
-  return {x0, excess(q, F(x0)), slope(q, F(x0)), a};
+  F f = -(F(q.sphere.radius) * F(q.sphere.radius)), g{}, a{};
+  for (int axis = 0; axis < 3; ++axis) {
+    const F d(q.ray.direction[axis]);
+    const F p = point_offset(q, axis, F(x0));
+    f = f + p * p;
+    g = g + d * p;
+    a = a + d * d;
+  }
+  return {x0, f.bounded(), g.bounded(), a.bounded()};
 }
 
 /// side_of_entry(q, x, h) from the neighbourhood's Taylor form where its bounds prove the
 /// signs; where they cannot, side_of_entry itself (its filter, then exact expansions).
 inline int side_near(const Query& q, const EntryNeighbourhood& around, double x, double h,
                      SphereCounts* counts) {
-  using F = exact::FilteredValue;
+  using B = exact::BoundedDouble;
   if (counts) ++counts->entry_sides;
   const exact::TwoTerm offset = exact::two_sum(x, -around.x0);
-  const F delta = F(offset.hi, offset.lo) + F(h);
-  const int f = (around.f + F(2) * delta * around.g + delta * delta * around.a).sign();
-  if (f == F::undecided) return side_fallback(q, x, h, counts);
+  const B delta = B(offset.hi, offset.lo) + B(h);
+  const int f = (around.f + B(2) * delta * around.g + delta * delta * around.a).sign();
+  if (f == B::undecided) return side_fallback(q, x, h, counts);
   if (f < 0) return 1;
   const int g = (around.g + delta * around.a).sign();
-  if (g == F::undecided) return side_fallback(q, x, h, counts);
+  if (g == B::undecided) return side_fallback(q, x, h, counts);
   return side_of_signs(f, g);
 }
 
