@@ -1,7 +1,9 @@
 // box_reject.hpp: the quick bounding-box refusal never refuses a ball the segment meets (every
 // refusal checked against the CORE reference, on near misses built to graze the box and the
-// ball), does refuse the clear misses a walk tests most, and leaves boxes the segment meets to
-// the exact path; the ends it settles for that path (sphere_hit.hpp) never change an answer.
+// ball, and on segments that end just past the ball's extreme point, where only the widening
+// keeps the box), does refuse the clear misses a walk tests most, and leaves boxes the segment
+// meets to the exact path; the ends it settles for that path (sphere_hit.hpp) never change an
+// answer.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "celldda/exact/expansion.hpp"
 #include "celldda/points/box_reject.hpp"
 #include "celldda/points/sphere_hit.hpp"
 #include "celldda_oracle_points/sphere_reference.hpp"
@@ -85,6 +88,47 @@ TEST(BoxReject, NeverRefusesABallTheSegmentMeets) {
   EXPECT_GT(refused, 1000u);  // the grazing misses include refusable ones
   EXPECT_GT(met, 1000u);      // and enough hits to be refused wrongly
   EXPECT_EQ(refused_checked, refused);
+}
+
+// Segments that end just past a ball's extreme point c_x - r, on the ray y = c_y, z = c_z:
+// t1 is the first double at which o_x + t d_x >= c_x - r exactly, so the segment meets the
+// ball at its very end, and the box's entry time is within rounding of t1. Random scales and
+// directions whose reciprocals are inexact make fl(c_x - r), fl(1 / d_x) and the product round
+// either way: without its widening the box test refuses some of these.
+TEST(BoxReject, KeepsSegmentsEndingJustPastTheBallsExtremePoint) {
+  const std::uint64_t seed = 20261224;
+  std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> unit(1, 2);
+  std::uniform_int_distribution<int> exponent(-20, 20);
+  // Whether o + t d has reached the extreme point c - r moving the way d does, exactly.
+  const auto reaches = [](double o, double t, double d, double c, double r) {
+    const int side = (exact::Expansion(o) + exact::Expansion(t) * exact::Expansion(d) -
+                      exact::Expansion(c) + exact::Expansion(r)).sign();
+    return (d > 0 ? side : -side) >= 0;
+  };
+  int kept = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const double scale = std::ldexp(1.0, exponent(random));
+    const Sphere ball{{unit(random) * scale, unit(random) * scale, unit(random) * scale}, unit(random) * scale / 3};
+    const double d = (random() % 2 ? 1 : -1) * unit(random) * std::ldexp(1.0, exponent(random));
+    const double o = ball.center[0] + (d > 0 ? -1 : 1) * (4 + unit(random)) * scale;
+    const double extreme = d > 0 ? ball.center[0] - ball.radius : ball.center[0] + ball.radius;
+    const double r_signed = d > 0 ? ball.radius : -ball.radius;  // the extreme point c - r_signed
+    double t1 = (extreme - o) / d;
+    while (!reaches(o, t1, d, ball.center[0], r_signed)) t1 = std::nextafter(t1, 1e300);
+    while (reaches(o, std::nextafter(t1, -1e300), d, ball.center[0], r_signed)) t1 = std::nextafter(t1, -1e300);
+    const Ray<double> ray{{o, ball.center[1], ball.center[2]}, {d, 0, 0}, 0, t1};
+    ASSERT_EQ(check_sphere_query(ray, ball), SphereError::none) << "query " << i;
+    ASSERT_TRUE(oracle::points::ball_meets_segment(ray, oracle::points::Ball{ball.center, ball.radius}))
+        << "query " << i;
+    ASSERT_FALSE(box_surely_missed(ray, ball.center, ball.radius))
+        << "query " << i << std::hexfloat << ": ball " << ball.center[0] << " " << ball.center[1] << " "
+        << ball.center[2] << " r " << ball.radius << ", ray o_x " << o << " d_x " << d << " t1 " << t1;
+    ASSERT_TRUE(sphere_entry(ray, ball).hit) << "query " << i;
+    ++kept;
+  }
+  EXPECT_EQ(kept, 4000);
 }
 
 TEST(BoxReject, SphereEntryCountsItsRefusals) {

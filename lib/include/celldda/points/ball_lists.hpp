@@ -35,8 +35,8 @@
 
 #include <array>
 #include <cstdint>
-#include <cstdlib>
 
+#include "celldda/exact/ieee.hpp"
 #include "celldda/ray.hpp"
 
 namespace celldda::points {
@@ -91,17 +91,19 @@ struct ListedBall {
 /// The spill bits a ball listed in `cell` must have for its box to hold `previous`, the cell
 /// reported before it (Claim B); a bit beyond the spill's (bit 6), which no spill has, when
 /// there is none, or when it is not next to `cell`, so that every ball of the list is tested.
+/// Every cell of a walk asks this, so it is branch-free: which way the walk came is the ray's
+/// business, and a branch on it would mispredict.
 inline std::uint64_t arrival_of(bool has_previous, const Index3& previous, const Index3& cell) {
   constexpr std::uint64_t never = ListedBall::spill_bits + 1;
-  if (!has_previous) return never;
   std::uint64_t arrival = 0;
+  bool far = !has_previous;
   for (int a = 0; a < 3; ++a) {
     const std::int64_t step = std::int64_t{previous[a]} - cell[a];
-    if (step == -1) arrival |= std::uint64_t{1} << (2 * a);
-    if (step == 1) arrival |= std::uint64_t{1} << (2 * a + 1);
-    if (std::llabs(step) > 1) return never;
+    arrival |= static_cast<std::uint64_t>(step == -1) << (2 * a);
+    arrival |= static_cast<std::uint64_t>(step == 1) << (2 * a + 1);
+    far = far | (static_cast<std::uint64_t>(step + 1) > 2);  // step outside [-1, 1]
   }
-  return arrival;
+  return exact::select(far, never, arrival);
 }
 
 }  // namespace celldda::points

@@ -7,19 +7,22 @@
 // which ends of the segment lie surely outside the box (sphere_hit.hpp).
 //
 // For an axis with d_a != 0, the segment is inside the slab [c_a - r, c_a + r] for t between
-// (c_a - r - o_a) / d_a and (c_a + r - o_a) / d_a. Each is computed as fl(fl(fl(c_a -+ r) - o_a)
-// / d_a). With u = 2^-53 and M_a = |c_a| + r + |o_a|, the two subtractions err by at most
-// u (|c_a| + r) + u ((1 + u)(|c_a| + r) + |o_a|) <= (2u + u^2) M_a, and the division adds at
-// most u (M_a + that) / |d_a|, so each endpoint is within (3u + 3u^2 + u^3) M_a / |d_a| <
-// 4u M_a / |d_a| of the exact one. The widened endpoint fl(e -+ w) rounds once more, by at most
-// u (|e| + w) with |e| <= (1 + 4u) M_a / |d_a|, so a widening w >= 5u M_a / |d_a| + u w keeps
-// the exact endpoint inside. The widening used, w = fl(fl(M_a 2^-50) / |d_a|) with M_a summed in
-// double, is at least (1 - u)^4 8u M_a / |d_a|, which is more. No step underflows or
+// (c_a - r - o_a) / d_a and (c_a + r - o_a) / d_a. Each is computed as fl(n v), n =
+// fl(fl(c_a -+ r) - o_a) and v = fl(1 / d_a) (one division for the axis, not three). With
+// u = 2^-53 and M_a = |c_a| + r + |o_a|, the two subtractions err by at most u (|c_a| + r) +
+// u ((1 + u)(|c_a| + r) + |o_a|) <= (2u + u^2) M_a, so |n| <= (1 + 2u + u^2) M_a; v and the
+// product each round by a factor within u of 1, so fl(n v) is within (2u + u^2) |n| / |d_a| of
+// n / d_a, and the endpoint within (2u + u^2)(2 + 2u + u^2) M_a / |d_a| < 5u M_a / |d_a| of the
+// exact one. The widened endpoint fl(e -+ w) rounds once more, by at most u (|e| + w) with
+// |e| <= (1 + 5u) M_a / |d_a|, so a widening w >= 6.1u M_a / |d_a| keeps the exact endpoint
+// inside. The widening used, w = fl(M_a fl(2^-50 |v|)) with M_a summed in double (2^-50 |v| is
+// exact), is at least (1 - u)^4 8u M_a / |d_a|, which is more. No step underflows or
 // overflows in sphere_hit.hpp's domain: every ray and centre input is 0 or of magnitude in
 // [2^-60, 2^60], and the radius is 0 or in [2^-112, 2^61] (a ball's radius, or the enclosing
 // radius of a centre with a tail, sphere_hit.hpp), so every operand is a multiple of 2^-164,
-// every nonzero sum is at least 2^-164 and below 2^63, M_a 2^-50 >= 2^-162 and a quotient lies
-// in [2^-225, 2^124]: far from the subnormals and from overflow, so each rounding is within u.
+// every nonzero sum is at least 2^-164 and below 2^63, |v| lies in [2^-60, 2^60], 2^-50 |v|
+// M_a >= 2^-274 and a product n v lies in [2^-224, 2^123]: far from the subnormals and from
+// overflow, so each rounding is within u.
 // For an axis with d_a == 0, the segment stays at o_a: it misses the slab when |o_a - c_a| > r.
 // g = fl(|o_a - c_a|) is at most (1 + u) |o_a - c_a|, so fl(g (1 - 2^-52)) <= g (1 - 2^-52)(1 + u)
 // <= (1 - u) g <= |o_a - c_a|, and fl(g (1 - 2^-52)) > r proves the miss.
@@ -58,8 +61,9 @@ inline BoxTimes box_times(const Ray<double>& ray, const std::array<double, 3>& c
       box.beside = box.beside || std::fabs(o - c) * (1 - 0x1p-52) > r;
       continue;
     }
-    const double widening = (std::fabs(c) + r + std::fabs(o)) * 0x1p-50 / std::fabs(d);
-    const double enter = (c - r - o) / d, leave = (c + r - o) / d;
+    const double inverse = 1 / d;
+    const double widening = (std::fabs(c) + r + std::fabs(o)) * (std::fabs(inverse) * 0x1p-50);
+    const double enter = (c - r - o) * inverse, leave = (c + r - o) * inverse;
     box.enter = std::max(box.enter, std::min(enter, leave) - widening);
     box.leave = std::min(box.leave, std::max(enter, leave) + widening);
   }
