@@ -74,7 +74,8 @@ TEST(SphereFilterShare, TheFilterDecidesAlmostEveryRandomQuery) {
               static_cast<unsigned long long>(counts.entry_sides),
               static_cast<unsigned long long>(counts.entry_side_fallbacks));
   // Each rounding places the two midpoints beside its answer at least; the Taylor form about
-  // the estimate places them (its bounds are those of a direct double-double evaluation).
+  // the estimate places them, in plain double from f, g and A evaluated once in double-double,
+  // and almost never needs the direct evaluation.
   EXPECT_GE(counts.entry_sides, 2 * counts.roundings);
   EXPECT_LE(counts.entry_side_fallbacks * 1000, counts.entry_sides);
   // A quarter or more of the queries enter their ball after t0: the rounding is exercised.
@@ -84,7 +85,7 @@ TEST(SphereFilterShare, TheFilterDecidesAlmostEveryRandomQuery) {
   EXPECT_LE(counts.sign_fallbacks * 1000, counts.sign_tests);
   EXPECT_LE(counts.rounding_searches * 1000, counts.roundings);
   // Plain double decides most signs away from an entry (at t0, t1, and D); the signs beside
-  // an entry are the Taylor form's, in double-double (above).
+  // an entry are the Taylor form's (above), counted apart.
   EXPECT_GE(counts.sign_plain * 2, counts.sign_tests);
 
   // Orders on one ray: a second ball about a point of the ray, so that the ray hits it too;
