@@ -12,7 +12,8 @@ add_executable(celldda_points_tests
   grown_cells_test.cpp
   ball_lists_test.cpp
   box_reject_test.cpp
-  grid_point_center_test.cpp)
+  grid_point_center_test.cpp
+  look_ahead_test.cpp)
 target_link_libraries(celldda_points_tests PRIVATE
   celldda::celldda celldda_oracle_points celldda_project_options GTest::gtest_main)
 gtest_discover_tests(celldda_points_tests TEST_PREFIX "points." DISCOVERY_MODE PRE_TEST)

@@ -70,7 +70,8 @@ class BallListTree {
   /// One walk's reader: call for_each_new once for each reported cell, in the walk's order.
   class Cursor {
    public:
-    explicit Cursor(const BallListTree& lists) : lists_(lists), accessor_(lists.tree_) {}
+    explicit Cursor(const BallListTree& lists)
+        : lists_(lists), accessor_(lists.tree_), cell_accessor_(lists.tree_), contents_accessor_(lists.tree_) {}
 
     /// f(id) for each ball listed in `cell` and not in the cell this cursor was called with
     /// before (ball_lists.hpp's Claim B); false when f returned false.
@@ -90,9 +91,32 @@ class BallListTree {
       return true;
     }
 
+    /// Starts fetching the cell's entry in the tree's leaf (celldda/points/look_ahead.hpp): the
+    /// accessor finds where the value lies (getValue returns a reference to it), unread.
+    void prefetch_cell(const Index3& cell) {
+      prefetch(&cell_accessor_.getValue(::openvdb::Coord(cell[0], cell[1], cell[2])));
+    }
+    /// Starts fetching the cell's list, its entry having been fetched (look_ahead.hpp).
+    void prefetch_contents(const Index3& cell) {
+      const std::uint32_t begin = contents_accessor_.getValue(::openvdb::Coord(cell[0], cell[1], cell[2]));
+      if (begin != 0) prefetch(lists_.listings_.data() + begin - 1);
+    }
+
    private:
+    static void prefetch(const void* address) {
+#if defined(__GNUC__) || defined(__clang__)
+      __builtin_prefetch(address);
+#else
+      (void)address;
+#endif
+    }
+
     const BallListTree& lists_;
     ::openvdb::tree::ValueAccessor<const Tree, /*IsSafe=*/false> accessor_;
+    // The look-ahead's own (two cells and one cell ahead of accessor_): each follows the ray, so
+    // that its cache serves it as well as accessor_'s serves the lookups.
+    ::openvdb::tree::ValueAccessor<const Tree, /*IsSafe=*/false> cell_accessor_;
+    ::openvdb::tree::ValueAccessor<const Tree, /*IsSafe=*/false> contents_accessor_;
     bool has_previous_ = false;
     Index3 previous_{};
   };

@@ -118,6 +118,14 @@ class PointDataSpheres : public PointSetBase<PointDataSpheres> {
       return spheres_.for_each_point_of(*bound->leaf, *bound, cell, f);
     }
 
+    /// With ball lists, their look-ahead (celldda/points/look_ahead.hpp); else nothing.
+    void prefetch_cell(const Index3& cell) {
+      if (lists_) lists_->prefetch_cell(cell);
+    }
+    void prefetch_contents(const Index3& cell) {
+      if (lists_) lists_->prefetch_contents(cell);
+    }
+
    private:
     const PointDataSpheres& spheres_;
     NeighbourLeaves<Tree, const BoundLeaf*> leaves_;

@@ -90,6 +90,14 @@ class PointIndexSpheres : public PointSetBase<PointIndexSpheres<PointArray>> {
                                         cell, f);
     }
 
+    /// With ball lists, their look-ahead (celldda/points/look_ahead.hpp); else nothing.
+    void prefetch_cell(const Index3& cell) {
+      if (lists_) lists_->prefetch_cell(cell);
+    }
+    void prefetch_contents(const Index3& cell) {
+      if (lists_) lists_->prefetch_contents(cell);
+    }
+
    private:
     const PointIndexSpheres& spheres_;
     ::openvdb::tree::ValueAccessor<const Tree, /*IsSafe=*/false> accessor_;

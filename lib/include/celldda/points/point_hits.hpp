@@ -14,7 +14,8 @@
 //     calling f(std::uint64_t id, const Sphere& ball) for each point bucketed in `cell` (the
 //     ball in world coordinates), stopping and returning false when f returns false. Each query
 //     takes its own cursor, which may cache what it looked up last (an OpenVDB ValueAccessor):
-//     the buckets themselves stay read-only;
+//     the buckets themselves stay read-only. A cursor may also start fetching a cell's contents
+//     ahead of its lookup (look_ahead.hpp's optional prefetch_cell and prefetch_contents);
 //   - the axis-aligned map of the cells (voxel n's world box is index-space [n - 1/2, n + 1/2))
 //     and the reach of grown_cells.hpp's Claim 1;
 //   - the walk (CellWalk): the reach view's active cells through its hierarchy, or, where its
@@ -30,10 +31,12 @@
 #include <cmath>
 #include <cstdint>
 #include <optional>
+#include <type_traits>
 #include <vector>
 
 #include "celldda/exact/ieee.hpp"
 #include "celldda/points/grown_cells.hpp"
+#include "celldda/points/look_ahead.hpp"
 #include "celldda/points/sphere_hit.hpp"
 #include "celldda/ray.hpp"
 #include "celldda/ray_error.hpp"
@@ -171,14 +174,17 @@ PointQueryStatus walk(const PointScene<ReachView, Buckets>& scene, const Ray<dou
     previous = cell;
     return go_on;
   };
+  // Each cell visited two cells late, the cursor told of it early (look_ahead.hpp).
+  LookAhead<std::remove_reference_t<decltype(cursor)>, decltype(visit)> ahead(cursor, visit);
   const tree::QueryResult result =
       scene.walk == CellWalk::flat
           ? tree::for_each_cell(scene.reach_view, scene.map, ray, Convention::cell,
-                                [&](const Entry<double>& entry) { return visit(entry.ijk, entry.t_enter); })
+                                [&](const Entry<double>& entry) { return ahead.push(entry.ijk, entry.t_enter); })
           : tree::for_each_active(scene.reach_view, scene.map, ray, Convention::cell, tree::Tiles::expanded,
                                   [&](const tree::ActiveEntry<double>& entry) {
-                                    return visit(entry.ijk, entry.t_enter);
+                                    return ahead.push(entry.ijk, entry.t_enter);
                                   });
+  if (result.error == RayError::none && !result.stopped) ahead.finish();
   status.walk_error = result.error;
   return status;
 }
