@@ -253,6 +253,35 @@ TEST(PointIndexWalkChoice, TheAutomaticWalkIsFlatWhereTheLeavesFillTheirBox) {
   EXPECT_EQ(Fixture({}, PointRadii{1}).spheres->scene().walk, points::CellWalk::tree);
 }
 
+// Cubes of 8 x 8 x 8 cells, one a ball, eight cells apart: `balls` of them.
+std::vector<points::BallBox> disjoint_cubes(int balls) {
+  std::vector<points::BallBox> boxes;
+  for (int n = 0; n < balls; ++n) {
+    const Index3 lo{8 * (n % 32), 8 * (n / 32 % 32), 8 * (n / 1024)};
+    boxes.push_back({static_cast<std::uint64_t>(n), points::CellBox{lo, {lo[0] + 7, lo[1] + 7, lo[2] + 7}}});
+  }
+  return boxes;
+}
+
+TEST(BallListLookAhead, OnlyListsOfAtLeastTheThresholdLookAhead) {
+  ::openvdb::initialize();
+  const BallListTree small(disjoint_cubes(10));
+  EXPECT_LT(small.bytes(), BallListTree::look_ahead_bytes);
+  EXPECT_FALSE(small.looks_ahead());
+  EXPECT_FALSE(BallListTree::Cursor(small).looks_ahead());
+  // 2048 cubes: 1M listing cells, each a count and a listing of 8 bytes: 16.8 MB, and the tree.
+  const BallListTree large(disjoint_cubes(2048));
+  EXPECT_GE(large.bytes(), BallListTree::look_ahead_bytes);
+  EXPECT_TRUE(large.looks_ahead());
+  EXPECT_TRUE(BallListTree::Cursor(large).looks_ahead());
+  // The adapters' cursors ask the lists, and never look ahead on the grid's buckets.
+  Fixture lists({{1, 1, 1}, {9, 1, 1}}, PointRadii{0.25}, Setting{PointLookup::ball_lists, PointWalk::flat});
+  Fixture buckets({{1, 1, 1}, {9, 1, 1}}, PointRadii{0.25}, Setting{PointLookup::grid_buckets, PointWalk::flat});
+  ASSERT_NE(lists.spheres->lists(), nullptr);
+  EXPECT_FALSE(lists.spheres->cursor().looks_ahead());
+  EXPECT_FALSE(buckets.spheres->cursor().looks_ahead());
+}
+
 TEST(PointIndexCaseRefusals, PointSetsThatCannotBeTracedSayWhy) {
   namespace math = ::openvdb::math;
   {

@@ -1,7 +1,8 @@
 // look_ahead.hpp: every cell the walk reports is visited once, in order, two cells late; a
 // visit that stops the walk stops it at the same cell as without the look-ahead; a cursor's
 // prefetch hooks hear of each cell first as a cell, then (one cell later) for its contents,
-// both before its visit; a cursor without hooks works the same.
+// both before its visit; a cursor without hooks works the same; and a walk looks ahead only for
+// a cursor with hooks that does not decline it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -64,6 +65,20 @@ TEST(LookAhead, AVisitThatStopsEndsTheWalkAtThatCell) {
     for (int n = 0; n <= stop_at; ++n) expected.push_back(n);
     EXPECT_EQ(visited, expected) << "stop at " << stop_at;
   }
+}
+
+struct DecidingCursor {
+  bool wanted;
+  void prefetch_cell(const Index3&) {}
+  bool looks_ahead() const { return wanted; }
+};
+
+TEST(LookAhead, IsWantedForACursorWithHooksThatDoesNotDeclineIt) {
+  std::vector<std::string> events;
+  EXPECT_TRUE(look_ahead_wanted(RecordingCursor{&events}));
+  EXPECT_FALSE(look_ahead_wanted(PlainCursor{}));  // the delay alone would gain nothing
+  EXPECT_TRUE(look_ahead_wanted(DecidingCursor{true}));
+  EXPECT_FALSE(look_ahead_wanted(DecidingCursor{false}));
 }
 
 }  // namespace

@@ -9,8 +9,10 @@
 #include <cstdio>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
+#include "celldda/points/look_ahead.hpp"
 #include "celldda/points/point_hits.hpp"
 #include "celldda/points/sphere_hit.hpp"
 #include "celldda/ray.hpp"
@@ -39,16 +41,22 @@ inline std::vector<std::uint64_t> brute_force_hits(const std::vector<oracle::poi
   return hits;
 }
 
-/// A scene's buckets, recording every point tested.
+/// A scene's buckets, recording every point tested. The cursor passes the look-ahead's hooks
+/// on (celldda/points/look_ahead.hpp) and, with `force_look_ahead`, asks for the look-ahead
+/// even where the buckets' own cursor would not (ball lists too small to gain from it): the
+/// walk with it and the walk without must give the same answers.
 template <class Buckets>
 struct RecordingBuckets {
   const Buckets& buckets;
   std::vector<std::uint64_t>& tested;
+  bool force_look_ahead = false;
 
   template <class Inner>
   struct Cursor {
+    using InnerCursor = std::remove_reference_t<Inner>;  // const where cursor() returns a const reference
     Inner inner;  // the buckets' own cursor (an object, or a const reference)
     std::vector<std::uint64_t>& tested;
+    bool force_look_ahead;
     template <class F>
     bool for_each_point(const Index3& cell, F&& f) {
       return inner.for_each_point(cell, [&](std::uint64_t id, const points::Sphere& ball) {
@@ -56,8 +64,17 @@ struct RecordingBuckets {
         return f(id, ball);
       });
     }
+    bool looks_ahead() const { return force_look_ahead || points::look_ahead_wanted(inner); }
+    void prefetch_cell(const Index3& cell) {
+      if constexpr (points::detail::has_prefetch_cell<InnerCursor>::value) inner.prefetch_cell(cell);
+    }
+    void prefetch_contents(const Index3& cell) {
+      if constexpr (points::detail::has_prefetch_contents<InnerCursor>::value) inner.prefetch_contents(cell);
+    }
   };
-  auto cursor() const { return Cursor<decltype(buckets.cursor())>{buckets.cursor(), tested}; }
+  auto cursor() const {
+    return Cursor<decltype(buckets.cursor())>{buckets.cursor(), tested, force_look_ahead};
+  }
 };
 
 /// What one ray's check found.
@@ -81,16 +98,19 @@ inline std::string id_list(const std::vector<std::uint64_t>& ids) {
 /// Checks for_each_hit (the ids in order, each time the entry time correctly rounded, no ball
 /// tested twice), first_hit and any_hit on `scene` for a ray in the sphere domain; `balls[n]`
 /// is point n's ball as the reference sees it.
+namespace detail {
+
+// for_each_hit and first_hit on `scene`, the points they test recorded, against the brute
+// force's `check.expected`: a difference, or empty. `all` gets for_each_hit's ids, in order.
 template <class ReachView, class Buckets>
-PointHitsCheck check_point_hits(const points::PointScene<ReachView, Buckets>& scene,
-                                const std::vector<oracle::points::Ball>& balls, const Ray<double>& ray) {
-  PointHitsCheck check;
-  check.expected = brute_force_hits(balls, ray);
+std::string check_ordered_queries(const points::PointScene<ReachView, Buckets>& scene, bool force_look_ahead,
+                                  const std::vector<oracle::points::Ball>& balls, const Ray<double>& ray,
+                                  PointHitsCheck& check, std::vector<std::uint64_t>& all) {
   std::vector<std::uint64_t> tested;
-  const RecordingBuckets<Buckets> recording{scene.buckets, tested};
+  const RecordingBuckets<Buckets> recording{scene.buckets, tested, force_look_ahead};
   const points::PointScene<ReachView, RecordingBuckets<Buckets>> recorded{
-      scene.reach_view, recording, scene.map, scene.reach};
-  std::vector<std::uint64_t> all;
+      scene.reach_view, recording, scene.map, scene.reach, scene.walk};
+  all.clear();
   std::vector<double> times;
   const points::PointQueryStatus status = points::for_each_hit(recorded, ray, [&](const points::PointHit& h) {
     all.push_back(h.id);
@@ -98,35 +118,52 @@ PointHitsCheck check_point_hits(const points::PointScene<ReachView, Buckets>& sc
     return true;
   });
   check.tested_for_all = tested.size();
-  if (!status.ok()) {
-    check.difference = "a ray in the domain was refused";
-    return check;
-  }
-  if (all != check.expected) {
-    check.difference = "all hits:" + detail::id_list(all) + "\nexpected:" + detail::id_list(check.expected);
-    return check;
-  }
+  if (!status.ok()) return "a ray in the domain was refused";
+  if (all != check.expected)
+    return "all hits:" + detail::id_list(all) + "\nexpected:" + detail::id_list(check.expected);
   for (std::size_t i = 0; i < all.size(); ++i)
     if (!oracle::points::is_rounded_entry_time(ray, balls[all[i]], times[i])) {
       char times_text[96];
       std::snprintf(times_text, sizeof times_text, " (t %a, the reference's entry near %a)", times[i],
                     oracle::points::approximate_entry_time(ray, balls[all[i]]));
-      check.difference = "point " + std::to_string(all[i]) + ": its time is not the rounded entry time" + times_text;
-      return check;
+      return "point " + std::to_string(all[i]) + ": its time is not the rounded entry time" + times_text;
     }
   std::sort(tested.begin(), tested.end());
-  if (std::adjacent_find(tested.begin(), tested.end()) != tested.end()) {
-    check.difference = "a point tested twice";
-    return check;
-  }
+  if (std::adjacent_find(tested.begin(), tested.end()) != tested.end()) return "a point tested twice";
   tested.clear();
   const std::optional<points::PointHit> first = points::first_hit(recorded, ray);
   check.tested_for_first = tested.size();
   if (first.has_value() != !check.expected.empty() ||
-      (first && (first->id != check.expected.front() || first->t != times.front()))) {
-    check.difference = "first hit:" + detail::id_list(first ? std::vector<std::uint64_t>{first->id}
-                                                            : std::vector<std::uint64_t>{});
-    return check;
+      (first && (first->id != check.expected.front() || first->t != times.front())))
+    return "first hit:" + detail::id_list(first ? std::vector<std::uint64_t>{first->id} : std::vector<std::uint64_t>{});
+  return "";
+}
+
+}  // namespace detail
+
+/// Checks for_each_hit (the ids in order, each time the entry time correctly rounded, no ball
+/// tested twice), first_hit and any_hit on `scene` for a ray in the sphere domain; `balls[n]`
+/// is point n's ball as the reference sees it. The first two run as the scene's cursor
+/// chooses and, where that cursor can look ahead (it has the hooks of look_ahead.hpp), with
+/// the look-ahead forced on as well.
+template <class ReachView, class Buckets>
+PointHitsCheck check_point_hits(const points::PointScene<ReachView, Buckets>& scene,
+                                const std::vector<oracle::points::Ball>& balls, const Ray<double>& ray) {
+  PointHitsCheck check;
+  check.expected = brute_force_hits(balls, ray);
+  std::vector<std::uint64_t> all;
+  check.difference = detail::check_ordered_queries(scene, false, balls, ray, check, all);
+  if (!check.difference.empty()) return check;
+  using SceneCursor = std::remove_reference_t<decltype(scene.buckets.cursor())>;
+  if constexpr (points::detail::has_prefetch_cell<SceneCursor>::value ||
+                points::detail::has_prefetch_contents<SceneCursor>::value) {
+    PointHitsCheck ahead = check;
+    std::vector<std::uint64_t> all_ahead;
+    const std::string difference = detail::check_ordered_queries(scene, true, balls, ray, ahead, all_ahead);
+    if (!difference.empty()) {
+      check.difference = "with the look-ahead forced, " + difference;
+      return check;
+    }
   }
   const std::optional<points::PointHit> any = points::any_hit(scene, ray);
   if (any.has_value() != !check.expected.empty() ||

@@ -36,6 +36,14 @@ class BallListTree {
   /// cell, at most as many as the listings.
   static bool fits(double listings) { return 2 * listings <= static_cast<double>(max_slots); }
 
+  /// The size from which a walk's look-ahead pays (Cursor::looks_ahead). Measured with
+  /// scripts/bench --points-only (balls of radius 1/2 voxel; a core with 1 MiB of L2, sharing
+  /// its L3 with other tenants): lists of 10^4 balls (under 2 MB) ran 12% to 14% slower with
+  /// it, lists of 10^5 (about 16 MB) anywhere from 0.85x to 1.4x as fast from run to run as
+  /// the L3 was shared, 10^6 and 10^7 15% and 18% faster. Lists several times a core's L2
+  /// cannot count on the L3 keeping them, and the look-ahead costs little where it does.
+  static constexpr std::size_t look_ahead_bytes = std::size_t{8} << 20;
+
   /// Lists each ball (its id at most ListedBall::max_id) in every cell of its box; `balls`
   /// must fit (fits(listing_count(balls))).
   explicit BallListTree(const std::vector<points::BallBox>& balls) {
@@ -55,6 +63,7 @@ class BallListTree {
       listings_[at] = points::ListedBall::of(ball.id, ball.box, Index3{ijk[0], ijk[1], ijk[2]}).bits;
       accessor.setValue(ijk, at);
     });
+    looks_ahead_ = bytes() >= look_ahead_bytes;
   }
 
   BallListTree(const BallListTree&) = delete;
@@ -66,6 +75,8 @@ class BallListTree {
   std::size_t bytes() const {
     return static_cast<std::size_t>(tree_.memUsage()) + listings_.capacity() * sizeof(std::uint64_t);
   }
+  /// Whether walks look ahead for these lists: they hold at least look_ahead_bytes.
+  bool looks_ahead() const { return looks_ahead_; }
 
   /// One walk's reader: call for_each_new once for each reported cell, in the walk's order.
   class Cursor {
@@ -90,6 +101,9 @@ class BallListTree {
       }
       return true;
     }
+
+    /// Whether a walk should look ahead for this cursor (look_ahead.hpp): the lists are large.
+    bool looks_ahead() const { return lists_.looks_ahead_; }
 
     /// Starts fetching the cell's entry in the tree's leaf (celldda/points/look_ahead.hpp): the
     /// accessor finds where the value lies (getValue returns a reference to it), unread.
@@ -136,6 +150,7 @@ class BallListTree {
 
   Tree tree_;
   std::vector<std::uint64_t> listings_;
+  bool looks_ahead_ = false;  // bytes() >= look_ahead_bytes, set once the lists are built
 };
 
 }  // namespace celldda::vdb

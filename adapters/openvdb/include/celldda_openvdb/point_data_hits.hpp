@@ -118,7 +118,9 @@ class PointDataSpheres : public PointSetBase<PointDataSpheres> {
       return spheres_.for_each_point_of(*bound->leaf, *bound, cell, f);
     }
 
-    /// With ball lists, their look-ahead (celldda/points/look_ahead.hpp); else nothing.
+    /// With ball lists, their look-ahead (celldda/points/look_ahead.hpp), where they are large
+    /// enough for it to pay; the grid's buckets gain nothing from it.
+    bool looks_ahead() const { return lists_ && lists_->looks_ahead(); }
     void prefetch_cell(const Index3& cell) {
       if (lists_) lists_->prefetch_cell(cell);
     }

@@ -90,7 +90,9 @@ class PointIndexSpheres : public PointSetBase<PointIndexSpheres<PointArray>> {
                                         cell, f);
     }
 
-    /// With ball lists, their look-ahead (celldda/points/look_ahead.hpp); else nothing.
+    /// With ball lists, their look-ahead (celldda/points/look_ahead.hpp), where they are large
+    /// enough for it to pay; the grid's buckets gain nothing from it.
+    bool looks_ahead() const { return lists_ && lists_->looks_ahead(); }
     void prefetch_cell(const Index3& cell) {
       if (lists_) lists_->prefetch_cell(cell);
     }

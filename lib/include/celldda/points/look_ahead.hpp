@@ -10,7 +10,11 @@
 //   void prefetch_contents(const Index3& cell);  start what that lookup reads next (asked one
 //                                                 cell after prefetch_cell, which has had a
 //                                                 cell's time to arrive)
-// and without them the look-ahead only delays each cell's visit by two.
+// and may say, with
+//   bool looks_ahead() const;                    whether the look-ahead is worth its cost
+// that it is not: where a cursor's buckets fit in the caches, prefetching only adds the
+// lookups it starts, and the walk then visits each cell at once (look_ahead_wanted). A cursor
+// without prefetch hooks is never looked ahead for: the delay alone would gain nothing.
 #pragma once
 
 #include <array>
@@ -35,7 +39,28 @@ template <class Cursor>
 struct has_prefetch_contents<Cursor, std::void_t<decltype(std::declval<Cursor&>().prefetch_contents(
                                          std::declval<const Index3&>()))>> : std::true_type {};
 
+template <class Cursor, class = void>
+struct has_looks_ahead : std::false_type {};
+template <class Cursor>
+struct has_looks_ahead<Cursor, std::void_t<decltype(std::declval<const Cursor&>().looks_ahead())>>
+    : std::true_type {};
+
 }  // namespace detail
+
+/// Whether a walk should visit its cells through a LookAhead for this cursor: it has a
+/// prefetch hook and, if it says so with looks_ahead(), finds the look-ahead worth its cost.
+template <class Cursor>
+bool look_ahead_wanted(const Cursor& cursor) {
+  if constexpr (!detail::has_prefetch_cell<Cursor>::value && !detail::has_prefetch_contents<Cursor>::value) {
+    (void)cursor;
+    return false;
+  } else if constexpr (detail::has_looks_ahead<Cursor>::value) {
+    return cursor.looks_ahead();
+  } else {
+    (void)cursor;
+    return true;
+  }
+}
 
 /// Holds the walk's last two cells: push() each cell as the walk reports it, then finish()
 /// unless a visit stopped the walk. visit(cell, t_enter) returns false to stop.

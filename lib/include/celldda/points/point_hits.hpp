@@ -174,17 +174,24 @@ PointQueryStatus walk(const PointScene<ReachView, Buckets>& scene, const Ray<dou
     previous = cell;
     return go_on;
   };
-  // Each cell visited two cells late, the cursor told of it early (look_ahead.hpp).
-  LookAhead<std::remove_reference_t<decltype(cursor)>, decltype(visit)> ahead(cursor, visit);
-  const tree::QueryResult result =
-      scene.walk == CellWalk::flat
-          ? tree::for_each_cell(scene.reach_view, scene.map, ray, Convention::cell,
-                                [&](const Entry<double>& entry) { return ahead.push(entry.ijk, entry.t_enter); })
-          : tree::for_each_active(scene.reach_view, scene.map, ray, Convention::cell, tree::Tiles::expanded,
-                                  [&](const tree::ActiveEntry<double>& entry) {
-                                    return ahead.push(entry.ijk, entry.t_enter);
-                                  });
-  if (result.error == RayError::none && !result.stopped) ahead.finish();
+  const auto walk_cells = [&](auto&& take) {  // take(cell, t_enter) for each cell, in order
+    return scene.walk == CellWalk::flat
+               ? tree::for_each_cell(scene.reach_view, scene.map, ray, Convention::cell,
+                                     [&](const Entry<double>& entry) { return take(entry.ijk, entry.t_enter); })
+               : tree::for_each_active(scene.reach_view, scene.map, ray, Convention::cell, tree::Tiles::expanded,
+                                       [&](const tree::ActiveEntry<double>& entry) {
+                                         return take(entry.ijk, entry.t_enter);
+                                       });
+  };
+  tree::QueryResult result;
+  if (look_ahead_wanted(cursor)) {
+    // Each cell visited two cells late, the cursor told of it early (look_ahead.hpp).
+    LookAhead<std::remove_reference_t<decltype(cursor)>, decltype(visit)> ahead(cursor, visit);
+    result = walk_cells([&](const Index3& cell, double t_enter) { return ahead.push(cell, t_enter); });
+    if (result.error == RayError::none && !result.stopped) ahead.finish();
+  } else {
+    result = walk_cells(visit);
+  }
   status.walk_error = result.error;
   return status;
 }
