@@ -95,9 +95,6 @@ inline std::string id_list(const std::vector<std::uint64_t>& ids) {
 
 }  // namespace detail
 
-/// Checks for_each_hit (the ids in order, each time the entry time correctly rounded, no ball
-/// tested twice), first_hit and any_hit on `scene` for a ray in the sphere domain; `balls[n]`
-/// is point n's ball as the reference sees it.
 namespace detail {
 
 // for_each_hit and first_hit on `scene`, the points they test recorded, against the brute

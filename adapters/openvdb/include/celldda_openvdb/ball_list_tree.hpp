@@ -38,10 +38,10 @@ class BallListTree {
 
   /// The size from which a walk's look-ahead pays (Cursor::looks_ahead). Measured with
   /// scripts/bench --points-only (balls of radius 1/2 voxel; a core with 1 MiB of L2, sharing
-  /// its L3 with other tenants): lists of 10^4 balls (under 2 MB) ran 12% to 14% slower with
-  /// it, lists of 10^5 (about 16 MB) anywhere from 0.85x to 1.4x as fast from run to run as
-  /// the L3 was shared, 10^6 and 10^7 15% and 18% faster. Lists several times a core's L2
-  /// cannot count on the L3 keeping them, and the look-ahead costs little where it does.
+  /// its L3 with other work): lists of 10^4 balls (1.8 MB) ran 12% to 14% slower with it,
+  /// lists of 10^5 (14.5 MB) anywhere from 0.72x to 1.57x as fast from run to run as the L3
+  /// was shared, 10^6 and 10^7 15% and 18% faster. Lists several times a core's L2 cannot
+  /// count on the L3 keeping them, and the look-ahead costs little where it does.
   static constexpr std::size_t look_ahead_bytes = std::size_t{8} << 20;
 
   /// Lists each ball (its id at most ListedBall::max_id) in every cell of its box; `balls`
