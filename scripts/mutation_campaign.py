@@ -67,6 +67,12 @@ STAGES = [
 ]
 FINAL_STAGE = "rest"
 
+# Tests of the mutants themselves, not of the library: mutants.every_patch_applies checks that
+# each patch applies to the source, and on a mutated copy the mutant's own patch (and any that
+# shares its lines) no longer does, so it would fail for every mutant and "kill" it, hiding
+# whether any test of the library does. The campaign leaves them out.
+NOT_LIBRARY_TESTS = re.compile(r"^mutants\.")
+
 # Tests that take at most QUICK_TEST_SECONDS unmutated run first in their stage, with a
 # timeout of QUICK_TEST_TIMEOUT: ten times their time, so that a mutant that makes one loop
 # (an exact search that no longer converges) costs half a minute, not the slow tests' limit.
@@ -129,6 +135,13 @@ def read_mutant(path):
     return Mutant(path, description, equivalent, killed_by)
 
 
+def test_id(name):
+    """A test's name without the comment CMake's gtest_discover_tests appends to a
+    value-parameterized test's name ("  # GetParam() = ..."): one token, as a Killed-by: line
+    holds it."""
+    return name.split("  # ", 1)[0]
+
+
 def record_killers(mutant):
     """Writes the tests that killed the mutant into its patch's Killed-by: line (before the
     diff), so that the next campaign builds and runs them first."""
@@ -138,7 +151,7 @@ def record_killers(mutant):
     header = [line for line in lines[:diff] if not line.startswith("Killed-by:")]
     while header and not header[-1].strip():
         header.pop()
-    header.append("Killed-by: %s\n" % " ".join(mutant.killers))
+    header.append("Killed-by: %s\n" % " ".join(test_id(name) for name in mutant.killers))
     with open(mutant.path, "w", encoding="utf-8") as f:
         f.writelines(header + ["\n"] + lines[diff:])
 
@@ -161,7 +174,7 @@ class Campaign:
         self.git_apply = ["git", "apply"]
         os.environ["GIT_CEILING_DIRECTORIES"] = self.work
         self.stage_tests = {}                                 # stage name -> [(number, name)]
-        self.test_binaries = {}                               # test name -> (number, [binary])
+        self.test_binaries = {}  # test_id(name) -> (number, [binary], the name as ctest has it)
         self.timeout = 0
         self.durations = {}                                   # test name -> unmutated seconds
         self.lock_wait = 0.0                                  # seconds spent waiting to build
@@ -240,10 +253,10 @@ class Campaign:
         names = [stage.name for stage in STAGES] + [FINAL_STAGE]
         self.stage_tests = {name: [] for name in names}
         for number, test in enumerate(listing["tests"], 1):
-            if selected and not selected.search(test["name"]):
+            if (selected and not selected.search(test["name"])) or NOT_LIBRARY_TESTS.search(test["name"]):
                 continue
             tokens = test.get("command") or []
-            self.test_binaries[test["name"]] = (number, self.binaries_of(tokens))
+            self.test_binaries[test_id(test["name"])] = (number, self.binaries_of(tokens), test["name"])
             stage = FINAL_STAGE
             for candidate in STAGES:
                 paths = [os.path.join(self.build, b) for b in candidate.binaries]
@@ -305,7 +318,7 @@ class Campaign:
         binaries = sorted({b for name in known for b in self.test_binaries[name][1]})
         if not binaries or self.compile([], binaries).returncode != 0:
             return False
-        tests = [(self.test_binaries[name][0], name) for name in known]
+        tests = [(self.test_binaries[name][0], self.test_binaries[name][2]) for name in known]
         quick = all(self.durations[name] <= QUICK_TEST_SECONDS for _, name in tests)
         failed, _ = self.run_tests("known-killers", tests,
                                    QUICK_TEST_TIMEOUT if quick else self.timeout,

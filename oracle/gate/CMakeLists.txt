@@ -47,8 +47,9 @@ if(CELLDDA_BUILD_TESTS)
   # stage's short run is gate.tree.scenes_agree).
   add_test(NAME oracle.gate.differential
     COMMAND celldda-gate --rays 24000 --tree-rays 0 --modes exact --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/ctest)
-  # Every kept hard case, in every grid and precision.
+  # Every kept hard case, in every grid and precision. Its points stage would repeat the one
+  # above ray for ray (the same default seed): off.
   add_test(NAME oracle.gate.cases
-    COMMAND celldda-gate --rays 0 --tree-rays 0 --cases ${PROJECT_SOURCE_DIR}/oracle/cases --modes exact --quiet
-      --out ${CMAKE_CURRENT_BINARY_DIR}/ctest-cases)
+    COMMAND celldda-gate --rays 0 --tree-rays 0 --point-rays 0 --cases ${PROJECT_SOURCE_DIR}/oracle/cases
+      --modes exact --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/ctest-cases)
 endif()
