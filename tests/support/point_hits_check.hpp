@@ -152,8 +152,7 @@ PointHitsCheck check_point_hits(const points::PointScene<ReachView, Buckets>& sc
   check.difference = detail::check_ordered_queries(scene, false, balls, ray, check, all);
   if (!check.difference.empty()) return check;
   using SceneCursor = std::remove_reference_t<decltype(scene.buckets.cursor())>;
-  if constexpr (points::detail::has_prefetch_cell<SceneCursor>::value ||
-                points::detail::has_prefetch_contents<SceneCursor>::value) {
+  if constexpr (points::detail::has_prefetch_hooks<SceneCursor>) {
     PointHitsCheck ahead = check;
     std::vector<std::uint64_t> all_ahead;
     const std::string difference = detail::check_ordered_queries(scene, true, balls, ray, ahead, all_ahead);

@@ -103,7 +103,7 @@ class BallListTree {
     }
 
     /// Whether a walk should look ahead for this cursor (look_ahead.hpp): the lists are large.
-    bool looks_ahead() const { return lists_.looks_ahead_; }
+    bool looks_ahead() const { return lists_.looks_ahead(); }
 
     /// Starts fetching the cell's entry in the tree's leaf (celldda/points/look_ahead.hpp): the
     /// accessor finds where the value lies (getValue returns a reference to it), unread.

@@ -39,6 +39,10 @@ template <class Cursor>
 struct has_prefetch_contents<Cursor, std::void_t<decltype(std::declval<Cursor&>().prefetch_contents(
                                          std::declval<const Index3&>()))>> : std::true_type {};
 
+// Either prefetch hook: what a look-ahead can tell the cursor of.
+template <class Cursor>
+constexpr bool has_prefetch_hooks = has_prefetch_cell<Cursor>::value || has_prefetch_contents<Cursor>::value;
+
 template <class Cursor, class = void>
 struct has_looks_ahead : std::false_type {};
 template <class Cursor>
@@ -51,7 +55,7 @@ struct has_looks_ahead<Cursor, std::void_t<decltype(std::declval<const Cursor&>(
 /// prefetch hook and, if it says so with looks_ahead(), finds the look-ahead worth its cost.
 template <class Cursor>
 bool look_ahead_wanted(const Cursor& cursor) {
-  if constexpr (!detail::has_prefetch_cell<Cursor>::value && !detail::has_prefetch_contents<Cursor>::value) {
+  if constexpr (!detail::has_prefetch_hooks<Cursor>) {
     (void)cursor;
     return false;
   } else if constexpr (detail::has_looks_ahead<Cursor>::value) {
