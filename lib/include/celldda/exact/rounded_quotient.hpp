@@ -6,8 +6,8 @@
 //     qd = RN53(n / d) rounds to the right float unless qd is a float midpoint: a midpoint
 //     strictly between n / d and qd would be a double nearer to n / d than qd.
 //  2. double, lo != 0: the remainder of RN(n.hi / d) is exact, so a double-double correction
-//     with a proven error bound rounds correctly unless n / d is within 2^-48 ulp of a
-//     midpoint (round_quotient_corrected).
+//     with a proven error bound and a rounding test rounds correctly unless n / d is within
+//     about 2^-44 of a gap from a midpoint (round_quotient_corrected).
 //  3. Otherwise (underflow range, a float midpoint or subnormal, exact midpoint ties) the
 //     midpoints are compared with n / d in the exact accumulator.
 #pragma once
@@ -67,27 +67,37 @@ namespace detail {
 /// n / d = q0 + (r + n.lo) / d exactly. The correction c = fl(fl(r + n.lo) * fl(1 / d)) has
 /// relative error below 3.01 u (u = 2^-53, three roundings) and |n / d - q0| <= 1.5 ulp(q0)
 /// (|r| <= |d| ulp(q0) / 2, |n.lo| <= ulp(n.hi) / 2 <= |d| ulp(q0)), so q0 + c is n / d within
-/// 4.52 u ulp(q0) < 2^-49 ulp(s) for s = RN(q0 + c) (s is within two ulps of q0, so
-/// ulp(q0) <= 2 ulp(s)). FastTwoSum gives z = q0 + c - s exactly; s = RN(n / d) when
-/// |z| < (1/2 - 2^-48) ulp(s), since then n / d - s = z + error stays inside the half gaps
-/// around s. Not for s a power of two, whose lower gap is half as wide, nor outside
-/// |n.hi|, |q0| in [2^-960, 2^1021), where r, c and ulp(s) could underflow or overflow.
-/// The test fails with a probability near 2^-47; a NaN or inf from 1/d fails it too.
+/// E = 4.52 u ulp(q0) < 2^-49 ulp(s) for s = RN(q0 + c) (s is within two ulps of q0, so
+/// ulp(q0) <= 2 ulp(s)). FastTwoSum gives z = q0 + c - s exactly.
+///
+/// The rounding test: s = RN(n / d) when RN(s + RN(z e)) = s, with e = 1 + 2^-44. Let g be the
+/// gap from s to its neighbour on z's side (ulp(s), or half of it from a power of two towards
+/// zero), so E < 2^-48 g. The test passing means |RN(z e)| <= g / 2, hence |z| <= g / (2 e
+/// (1 - u)) with e (1 - u) > 1 + 0.99 2^-44, and |n / d - s| <= |z| + E < (1/2 - 2^-46) g on
+/// that side; on the other, |n / d - s| <= E. So n / d lies inside s's rounding interval, at
+/// least 2^-46 of a gap from either end (world/world_exact.hpp relies on that margin), and
+/// rounds to s. Three operations, and powers of two need no exception: the test rounds with
+/// s's own gaps. If z e underflows, |z| < 2^-1022 is far below g (|s| >= 2^-961 by the range
+/// below) and the conclusion holds.
+///
+/// Contracted into fma (a consumer's -ffp-contract=fast), s and z are formed from the exact
+/// product fl(r + n.lo) fl(1 / d): c's error shrinks, z gains one rounding (below 2^-54 ulp(s)),
+/// E stays below 2^-49 ulp(s), and the test, as RN(s + z e) = s, holds by the same argument.
+///
+/// Not outside |n.hi|, |q0| in [2^-960, 2^1021), where r and c could underflow or s overflow.
+/// The test fails with a probability near 2^-44; a NaN or inf from 1/d fails it too.
 CELLDDA_HOT_INLINE double round_quotient_corrected(TwoTerm n, double d, double inverse_d, double q0) {
   const double r = std::fma(-q0, d, n.hi);
   const double correction = (r + n.lo) * inverse_d;
   const double s = q0 + correction;
   const double z = correction - (s - q0);
-  constexpr std::uint64_t exponent_bits = 0x7ff0000000000000u;
-  constexpr std::uint64_t fraction_bits = 0x000fffffffffffffu;
-  const std::uint64_t s_bits = to_bits(s);
-  const double ulp_s = from_bits<double>((s_bits & exponent_bits) - (std::uint64_t{52} << 52));
   // |n.hi| and |q0| in [2^-960, 2^1021): biased exponents 63 .. 2043, one unsigned compare each.
   const auto exponent_in_range = [](double x) {
     return ((to_bits(x) >> 52 & 0x7ff) - 63u) < 2044u - 63u;
   };
   const bool in_range = exponent_in_range(n.hi) && exponent_in_range(q0);
-  const bool proven = std::fabs(z) < ulp_s * (0.5 - 0x1p-48) && (s_bits & fraction_bits) != 0;
+  constexpr double widening = 1 + 0x1p-44;
+  const bool proven = s + z * widening == s;
   return in_range && proven ? s : 0;
 }
 

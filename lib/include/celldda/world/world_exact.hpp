@@ -126,11 +126,12 @@ CELLDDA_COLD T round_crossing_exactly(const WorldAxis& axis, double m) {
 /// `inverse_d` is fl(1 / d). N / d must be finite in T.
 ///
 /// Filter: n = approximate_numerator() is within 3.01 u^2 |N| of N. When
-/// round_quotient_corrected proves s = RN(n / d), it has |n / d - s| < (1/2 - 2^-49) ulp(s)
-/// (its bound) for a normal s that is not a power of two, so |n / d| < 2^53 ulp(s) and
-/// |N / d - s| < (1/2 - 2^-49 + 3.01 * 2^-53) ulp(s) < ulp(s) / 2: s = RN(N / d). For float,
-/// RN_float(s) = RN_float(N / d) unless s is a float midpoint (exact_dda's argument: every
-/// float midpoint is a double, and rounding to double is monotone); subnormals go exact too.
+/// round_quotient_corrected proves s = RN(n / d), n / d lies within (1/2 - 2^-46) g of s on
+/// either side, g the gap from s to its neighbour there (its bound), and |n / d| <= (2^53 + 1)
+/// g for either gap, so |N / d - s| < (1/2 - 2^-46 + 3.02 * 2^-53) g < g / 2: s = RN(N / d).
+/// For float, RN_float(s) = RN_float(N / d) unless s is a float midpoint (exact_dda's
+/// argument: every float midpoint is a double, and rounding to double is monotone); subnormals
+/// go exact too.
 template <class T>
 CELLDDA_HOT_INLINE T round_crossing(const WorldAxis& axis, double m, double inverse_d,
                                     exact::PathCounts& counts) {
