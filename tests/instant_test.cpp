@@ -1,8 +1,8 @@
 // Exact instants (celldda/tree/instant.hpp) on hand-worked rays: the index at a crossing
 // instant with the contract's floor on tied axes, the limits just after and before it, exact
 // order of instants whose rounded times are equal, and rounding that matches exact mode's; the
-// index where the rounded guess is far off or out of reach, comparisons with values, and the
-// transition between blocks.
+// index where the rounded guess is far off or out of reach, or where floor(x + h) rounds across
+// a face of an exact coordinate, comparisons with values, and the transition between blocks.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -108,6 +108,31 @@ TEST(Instant, IndexIsExactWhenTheRoundedGuessIsOutOfReach) {
   EXPECT_EQ(voxel_at(line, x_reaches_1001, Side::at, counts)[1], 0);
   EXPECT_EQ(voxel_at(line, x_reaches_1001, Side::before, counts)[1], 0);
   EXPECT_EQ(voxel_at(line, x_reaches_1001, Side::after, counts)[1], -1);
+}
+
+// Where a coordinate is exact (an axis that does not move, or the crossing's own axis on its
+// boundary), locate_voxel compares it with the faces exactly rather than trusting floor(x + h),
+// which may round across a face: in cells, x = 1/2 - 2^-54 (the double below 1/2) has
+// fl(x + 1/2) = 1 (a tie, to even), yet lies in cell 0, [-1/2, 1/2).
+TEST(Instant, ExactCoordinatesAreLocatedAcrossARoundedFloor) {
+  exact::PathCounts counts;
+  const Instant half_way{-1, 0.5};
+  const Line still_x{{0.5 - 0x1p-54, 0, 0}, {0, 1, 1}, 0.5};
+  const InstantVoxel below_half = locate_voxel(still_x, half_way, counts);
+  EXPECT_EQ(below_half.at[0], 0);
+  EXPECT_EQ(below_half.on_face & 1u, 0u);
+  // x = 1/2 itself is cell 1's lower face.
+  const Line on_face_x{{0.5, 0, 0}, {0, 1, 1}, 0.5};
+  const InstantVoxel at_half = locate_voxel(on_face_x, half_way, counts);
+  EXPECT_EQ(at_half.at[0], 1);
+  EXPECT_EQ(at_half.on_face & 1u, 1u);
+  // The crossing y = 2.5 of axis 1 is on cell 3's lower face, whatever the rounded time.
+  const Line moving{{0.1, 0.3, -0.7}, {0.37, -1.3, 0.011}, 0.5};
+  const InstantVoxel crossing = locate_voxel(moving, Instant{1, 2.5}, counts);
+  EXPECT_EQ(crossing.at[1], 3);
+  EXPECT_EQ(crossing.on_face & 2u, 2u);
+  // Just after it, moving down, the point is in cell 2.
+  EXPECT_EQ(crossing.on(Side::after, moving)[1], 2);
 }
 
 // Parameter values compare as values, and an infinite value on either side decides.

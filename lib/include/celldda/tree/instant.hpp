@@ -116,36 +116,49 @@ inline double estimated_time(const Line& line, const Instant& instant) {
   return exact::two_sum(instant.value, -line.origin[a]).hi / line.direction[a];
 }
 
-// The exact sign of x_c(t*) - w, x_c(t) = o_c + t d_c, for a finite instant whose
-// estimated_time() is `time`.
+// The filter's estimate x of x_c(t*), x_c(t) = o_c + t d_c, for a finite instant whose
+// estimated_time() is `time`, and the slack beyond which fl(x - w) has the exact sign of
+// x_c(t*) - w for any double w: 0 where x is x_c(t*) itself.
 //
-// Filter for a crossing (a, b), c != a, d_c != 0: with n = b - o_a = hi + lo (two_sum,
-// |lo| <= u |hi|, u = 2^-53) and q = fl(hi / d_a), |t* - q| <= (2u + u^2) |q| + 2^-1074; with
-// x = fma(q, d_c, o_c), |x - x_c(t*)| <= u |x| + (2u + u^2) |q d_c| + 2^-1074 |d_c| + 2^-1075
-// (the 2^-1074 terms cover underflow). slack = fl(4u (|x| + |q| |d_c|)) + fl(2^-1073 (|d_c| + 1))
-// exceeds that bound even after its own roundings (a factor (1 - u)^4 against the margin of
-// 4u over 2.01u, the 2^-1073 term twice the underflow terms), so fl(x - w) > slack proves
-// x_c(t*) > w by monotone rounding, and symmetrically below. An inf or NaN fails both tests.
-inline int point_minus(const Line& line, const Instant& instant, double time, int c, double w,
-                       exact::PathCounts& counts) {
+// For a crossing (a, b) and c != a, d_c != 0: with n = b - o_a = hi + lo (two_sum, |lo| <= u
+// |hi|, u = 2^-53) and q = fl(hi / d_a), |t* - q| <= (2u + u^2) |q| + 2^-1074; with x = fma(q,
+// d_c, o_c), |x - x_c(t*)| <= u |x| + (2u + u^2) |q d_c| + 2^-1074 |d_c| + 2^-1075 (the 2^-1074
+// terms cover underflow). slack = fl(4u (|x| + |q| |d_c|)) + fl(2^-1073 (|d_c| + 1)) exceeds
+// that bound even after its own roundings (a factor (1 - u)^4 against the margin of 4u over
+// 2.01u, the 2^-1073 term twice the underflow terms), so fl(x - w) > slack proves x_c(t*) > w
+// by monotone rounding, and symmetrically below. For a value t: locate()'s slack (location.hpp).
+// An inf or NaN fails both tests.
+struct PointEstimate {
+  double x;
+  double slack;
+};
+
+inline PointEstimate point_estimate(const Line& line, const Instant& instant, double time, int c) {
   const double o = line.origin[c], d = line.direction[c];
-  if (d == 0) return sign_of(o - w);  // a rounded difference of doubles keeps its exact sign
+  if (d == 0) return {o, 0};
   if (instant.axis < 0) {
     const double x = std::fma(time, d, o);
-    const double slack = std::fabs(x) * 0x1p-52 + 0x1p-1073;
-    return exact::detail::side_of(o, d, time, x, slack, w, counts);
+    return {x, std::fabs(x) * 0x1p-52 + 0x1p-1073};
   }
-  const int a = instant.axis;
-  const double b = instant.value;
-  if (c == a) return sign_of(b - w);  // the crossing axis is on its boundary b exactly
+  if (c == instant.axis) return {instant.value, 0};  // the crossing axis is on its boundary b
   const double q = time;
   const double x = std::fma(q, d, o);
-  const double slack = (std::fabs(x) + std::fabs(q) * std::fabs(d)) * 0x1p-51 +
-                       (std::fabs(d) + 1) * 0x1p-1073;
-  const double gap = x - w;
-  if (gap > slack) return 1;
-  if (gap < -slack) return -1;
-  return crossing_point_minus(line, a, b, c, w, counts);
+  return {x, (std::fabs(x) + std::fabs(q) * std::fabs(d)) * 0x1p-51 + (std::fabs(d) + 1) * 0x1p-1073};
+}
+
+// The exact sign of x_c(t*) - w for a finite instant whose estimated_time() is `time`: the
+// filter of point_estimate(), then the exact sign.
+inline int point_minus(const Line& line, const Instant& instant, double time, int c, double w,
+                       exact::PathCounts& counts) {
+  const PointEstimate estimate = point_estimate(line, instant, time, c);
+  const double gap = estimate.x - w;
+  if (gap > estimate.slack) return 1;
+  if (gap < -estimate.slack) return -1;
+  if (estimate.slack == 0) return 0;  // x is the point itself, and a difference of doubles
+                                      // rounds to 0 only when they are equal
+  const double o = line.origin[c], d = line.direction[c];
+  if (instant.axis < 0) return exact::detail::side_of(o, d, time, estimate.x, estimate.slack, w, counts);
+  return crossing_point_minus(line, instant.axis, instant.value, c, w, counts);
 }
 
 }  // namespace detail
@@ -218,9 +231,9 @@ struct InstantVoxel {
 
 /// The voxel at a finite instant (see InstantVoxel). The exact point must lie within 2^33 of
 /// the lattice's origin (any point of an int32 box does). One division estimates the instant's
-/// time for all three axes; on each, a guess from the rounded point is checked by the exact
-/// signs, and a search that the signs steer corrects it where the filter's rounding was wild
-/// (cancellation in o + t d).
+/// time for all three axes; on each, the rounded point's voxel is proven by the filter alone
+/// when the point is clear of its faces, else checked by the exact signs, and a search that the
+/// signs steer corrects it where the filter's rounding was wild (cancellation in o + t d).
 inline InstantVoxel locate_voxel(const Line& line, const Instant& instant,
                                  exact::PathCounts& counts) {
   const double time = detail::estimated_time(line, instant);
@@ -228,11 +241,29 @@ inline InstantVoxel locate_voxel(const Line& line, const Instant& instant,
   InstantVoxel voxel;
   for (int c = 0; c < 3; ++c) {
     ++counts.locations;
-    const double d = line.direction[c];
-    const double estimate = d == 0 ? line.origin[c] : std::fma(time, d, line.origin[c]);
+    const detail::PointEstimate estimate = detail::point_estimate(line, instant, time, c);
+    const std::int64_t guess = exact::index_guess(estimate.x, line.h);
+    // The common case, as in locate(): the estimate farther than the slack from both faces of
+    // the voxel it rounds into proves that voxel, with the point strictly inside it (what the
+    // search below would find with two signs). Both faces are exact doubles.
+    const double lower = static_cast<double>(guess) - line.h;
+    if (estimate.x - lower > estimate.slack && (lower + 1) - estimate.x > estimate.slack) {
+      voxel.at[c] = guess;
+      continue;
+    }
+    // An exact estimate (no motion on the axis, or the crossing's own axis on its boundary)
+    // is compared with the faces exactly; floor(x + h) may have rounded across one.
+    if (estimate.slack == 0 && std::fabs(estimate.x) < 0x1p40) {
+      std::int64_t k = guess;
+      while (estimate.x < static_cast<double>(k) - line.h) --k;
+      while (estimate.x >= static_cast<double>(k) + 1 - line.h) ++k;
+      voxel.at[c] = k;
+      if (estimate.x == static_cast<double>(k) - line.h) voxel.on_face |= 1u << c;
+      continue;
+    }
     // floor(x + h) is the largest k with x >= k - h.
     const exact::FaceIndex found =
-        exact::face_index(-reach, reach, exact::index_guess(estimate, line.h), [&](std::int64_t k) {
+        exact::face_index(-reach, reach, guess, [&](std::int64_t k) {
           return detail::point_minus(line, instant, time, c, static_cast<double>(k) - line.h, counts);
         });
     voxel.at[c] = found.index;
