@@ -28,10 +28,10 @@ struct CellddaMode {
     if (validate(ray, convention, span, counts) != RayError::none) return;
     const Grid grid{convention, 0};
     if constexpr (mode == Mode::exact) {
-      ExactDDA<T> dda(ray, grid, span, ExactCrossings<T>(ray));
+      ExactDDA<T> dda(ray, grid, span);
       benchmark::DoNotOptimize(dda);
     } else if constexpr (mode == Mode::fast) {
-      FastDDA<T> dda(ray, grid, span, FastCrossings<T>(ray));
+      FastDDA<T> dda(ray, grid, span);
       benchmark::DoNotOptimize(dda);
     } else {
       SeedDDA<T> dda(ray, grid);

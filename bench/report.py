@@ -524,6 +524,8 @@ def main():
     parser.add_argument("--flags", default="", help="the compile flags, for the report's first line")
     parser.add_argument("--instructions", default="",
                         help="instructions.md beside the report (instructions per step under callgrind)")
+    parser.add_argument("--instructions-missing", default="",
+                        help="why there are no instruction counts (callgrind could not run the build)")
     parser.add_argument("--compare", action="append", default=[], metavar="LABEL=BENCHMARKS.json")
     args = parser.parse_args()
     if not args.errors and not args.tree_errors:
@@ -568,6 +570,8 @@ def main():
     if args.instructions:
         md += [f"Instructions and mispredicted branches per step, counted by callgrind (this machine has no "
                f"hardware counters): [{args.instructions}]({args.instructions}).", ""]
+    elif args.instructions_missing:
+        md += [f"No instructions per step in this report: {args.instructions_missing}.", ""]
     if report is not None:
         repetitions = max(len(f["ns_per_step"]["repetitions"]) for f in times.values() if "ns_per_step" in f)
         md += [

@@ -80,7 +80,7 @@ class CellddaFlat {
     VoxelSpan span;
     exact::PathCounts counts;
     if (!clip(clipped) || validate(clipped, Convention::node, span, counts) != RayError::none) return;
-    ExactDDA<float> dda(clipped, Grid{Convention::node, 0}, span, ExactCrossings<float>(clipped));
+    ExactDDA<float> dda(clipped, Grid{Convention::node, 0}, span);
     Entry<float> entry;
     while (dda.next(entry)) {
       ++steps;

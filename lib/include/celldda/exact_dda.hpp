@@ -81,7 +81,7 @@ class ExactCrossings {
   exact::PathCounts counts_;
 };
 
-/// The exact traversal iterator: `ExactDDA<T> dda(ray, grid, span, ExactCrossings<T>(ray));`
+/// The exact traversal iterator: `ExactDDA<T> dda(ray, grid, span);`
 /// then `while (dda.next(entry))`. trace() in trace.hpp does the validation and set-up.
 template <class T>
 using ExactDDA = RunLengthDDA<T, ExactCrossings<T>>;

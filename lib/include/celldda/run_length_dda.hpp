@@ -48,14 +48,17 @@ class RunLengthDDA {
   /// at most max_level. `crossings` is the policy, constructed for the same ray.
   RunLengthDDA(const Ray<T>& ray, Grid grid, const VoxelSpan& span, Crossings crossings)
       : crossings_(crossings), enter_(ray.t0), t1_(ray.t1) {
-    const std::int64_t edge = std::int64_t{1} << grid.level;
-    const double h = index_offset(grid.convention);
-    const auto set_up = [&](int a) {
-      set_up_axis(a, block_of(span.first[a], grid.level), block_of(span.last[a], grid.level), edge, h);
-    };
-    set_up(0);  // unrolled: a loop's exit is one more branch to mispredict
-    set_up(1);
-    set_up(2);
+    set_up(grid, span);
+  }
+
+  /// The same with the policy Crossings(ray), made in place: what trace() does. A copy of a
+  /// policy just made waits for it: its wide loads cannot take their data from the narrower
+  /// stores still in flight (scripts/bench, g++ 12, exact set-up of a short ray: 38 ns to 30
+  /// with -march=x86-64-v3, 56 ns to 30 with -march=native, whose AVX-512 copies in 64-byte
+  /// moves).
+  RunLengthDDA(const Ray<T>& ray, Grid grid, const VoxelSpan& span)
+      : crossings_(ray), enter_(ray.t0), t1_(ray.t1) {
+    set_up(grid, span);
   }
 
   /// The next entry; false once the list is exhausted. Inline: a call would keep the state in
@@ -112,6 +115,17 @@ class RunLengthDDA {
     std::int64_t index_step;     // +-D, 0 when the axis never crosses
     std::int64_t crossings_left;
   };
+
+  void set_up(Grid grid, const VoxelSpan& span) {
+    const std::int64_t edge = std::int64_t{1} << grid.level;
+    const double h = index_offset(grid.convention);
+    const auto set_up_block_axis = [&](int a) {
+      set_up_axis(a, block_of(span.first[a], grid.level), block_of(span.last[a], grid.level), edge, h);
+    };
+    set_up_block_axis(0);  // unrolled: a loop's exit is one more branch to mispredict
+    set_up_block_axis(1);
+    set_up_block_axis(2);
+  }
 
   // Axis a from block `first` to block `last` (block origins are multiples of `edge`). The
   // direction's sign is selected, not branched on: a set-up is a few dozen instructions, and a

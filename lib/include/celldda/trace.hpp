@@ -81,7 +81,7 @@ TraceResult trace(const Ray<T>& ray, Grid grid, Mode mode, std::uint64_t max_ent
   };
   switch (mode) {
     case Mode::exact: {
-      ExactDDA<T> dda(ray, grid, span, ExactCrossings<T>(ray));
+      ExactDDA<T> dda(ray, grid, span);
       drive(dda);
       result.path_counts += dda.crossings().path_counts();
       break;
@@ -92,7 +92,7 @@ TraceResult trace(const Ray<T>& ray, Grid grid, Mode mode, std::uint64_t max_ent
       break;
     }
     case Mode::fast: {
-      FastDDA<T> dda(ray, grid, span, FastCrossings<T>(ray));
+      FastDDA<T> dda(ray, grid, span);
       drive(dda);
       break;
     }
