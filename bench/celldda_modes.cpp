@@ -31,7 +31,7 @@ struct CellddaMode {
       ExactDDA<T> dda(ray, grid, span);
       benchmark::DoNotOptimize(dda);
     } else if constexpr (mode == Mode::fast) {
-      FastDDA<T> dda(ray, grid, span);
+      FastDDA<T> dda(ray, grid, span, FastCrossings<T>(ray));
       benchmark::DoNotOptimize(dda);
     } else {
       SeedDDA<T> dda(ray, grid);

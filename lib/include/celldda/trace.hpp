@@ -80,6 +80,9 @@ TraceResult trace(const Ray<T>& ray, Grid grid, Mode mode, std::uint64_t max_ent
     result.entries = entries;
   };
   switch (mode) {
+    // Exact mode's policy is made in place (its set-up waits less, run_length_dda.hpp), fast
+    // mode's copied in: made in place, g++ 12 reloads it every step (scripts/bench, long rays:
+    // 2.4 ns a step to 4.6). Each is the form measured the faster for its mode.
     case Mode::exact: {
       ExactDDA<T> dda(ray, grid, span);
       drive(dda);
@@ -92,7 +95,7 @@ TraceResult trace(const Ray<T>& ray, Grid grid, Mode mode, std::uint64_t max_ent
       break;
     }
     case Mode::fast: {
-      FastDDA<T> dda(ray, grid, span);
+      FastDDA<T> dda(ray, grid, span, FastCrossings<T>(ray));
       drive(dda);
       break;
     }
