@@ -51,11 +51,10 @@ class RunLengthDDA {
     set_up(grid, span);
   }
 
-  /// The same with the policy Crossings(ray), made in place: what trace() does. A copy of a
-  /// policy just made waits for it: its wide loads cannot take their data from the narrower
-  /// stores still in flight (scripts/bench, g++ 12, exact set-up of a short ray: 38 ns to 30
-  /// with -march=x86-64-v3, 56 ns to 30 with -march=native, whose AVX-512 copies in 64-byte
-  /// moves).
+  /// The same with the policy Crossings(ray), made in place: what trace() does in exact mode.
+  /// A copy of a policy just made waits for it where its wide loads cannot take their data from
+  /// the narrower stores still in flight: built with -march=native (AVX-512), g++ 12 copies in
+  /// 64-byte moves, and scripts/bench's exact set-up of a short ray took 56 ns instead of 31.
   RunLengthDDA(const Ray<T>& ray, Grid grid, const VoxelSpan& span)
       : crossings_(ray), enter_(ray.t0), t1_(ray.t1) {
     set_up(grid, span);
