@@ -19,6 +19,7 @@ set(celldda_unit_test_files
   filtered_value_test.cpp
   hand_worked_test.cpp
   instant_test.cpp
+  instant_voxel_filter_test.cpp
   invariance_test.cpp
   product_exactness_test.cpp
   rejection_test.cpp

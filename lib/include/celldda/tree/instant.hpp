@@ -11,6 +11,10 @@
 #include <cstdint>
 #include <limits>
 
+#if defined(__AVX2__) && defined(__FMA__)
+#include <immintrin.h>
+#endif
+
 #include "celldda/exact/error_free.hpp"
 #include "celldda/exact/exact_accumulator.hpp"
 #include "celldda/exact/index_search.hpp"
@@ -229,22 +233,112 @@ struct InstantVoxel {
   }
 };
 
-/// The voxel at a finite instant (see InstantVoxel). The exact point must lie within 2^33 of
-/// the lattice's origin (any point of an int32 box does). One division estimates the instant's
-/// time for all three axes; on each, the rounded point's voxel is proven by the filter alone
-/// when the point is clear of its faces, else checked by the exact signs, and a search that the
-/// signs steer corrects it where the filter's rounding was wild (cancellation in o + t d).
-inline InstantVoxel locate_voxel(const Line& line, const Instant& instant,
-                                 exact::PathCounts& counts) {
-  const double time = detail::estimated_time(line, instant);
+namespace detail {
+
+// locate_voxel's filter on the three axes at once, the common case of every descent and clip:
+// on each axis point_estimate()'s x and slack prove the voxel floor(x + h) when x is farther
+// than the slack from both its faces (the point then lies strictly inside), and an exact x
+// (slack 0) proves it when it lies between them (on the lower one: on_face). False, with
+// nothing written, when an axis is not proven so or |x| >= 2^40; locate_voxel then decides
+// axis by axis. The portable form, and the reference the vector form is tested against.
+inline bool locate_voxel_quickly_portable(const Line& line, const Instant& instant, double time,
+                                          InstantVoxel& voxel) {
+  std::array<double, 3> at{};
+  unsigned on_face = 0;
+  bool proven = true;
+  for (int c = 0; c < 3; ++c) {
+    const PointEstimate estimate = point_estimate(line, instant, time, c);
+    const double x = estimate.x, slack = estimate.slack;
+    at[c] = std::floor(x + line.h);
+    const double lower = at[c] - line.h, upper = lower + 1;  // exact: at[c] is an integer
+    const bool clear = (x - lower > slack) & (upper - x > slack);
+    const bool exact = slack == 0;
+    proven = proven & (std::fabs(x) < 0x1p40) & (clear | (exact & (x >= lower) & (x < upper)));
+    on_face |= static_cast<unsigned>(exact & (x == lower)) << c;
+  }
+  if (!proven) return false;
+  for (int c = 0; c < 3; ++c) voxel.at[c] = static_cast<std::int64_t>(at[c]);
+  voxel.on_face = on_face;
+  return true;
+}
+
+#if defined(__AVX2__) && defined(__FMA__)
+// The same tests in one vector, the fourth lane repeating axis z (as locate_ends_quickly_avx2
+// in location.hpp, for the same reasons). x and slack are point_estimate()'s, operation for
+// operation: the instant's kind picks the slack's formula for all lanes, then the crossing's
+// own axis (its boundary) and the axes that do not move (their origin, which fma(t, 0, o) is
+// not when the estimated time overflowed) take their exact x and the slack 0.
+inline bool locate_voxel_quickly_avx2(const Line& line, const Instant& instant, double time,
+                                      InstantVoxel& voxel) {
+  const __m256d origin = _mm256_setr_pd(line.origin[0], line.origin[1], line.origin[2], line.origin[2]);
+  const __m256d direction =
+      _mm256_setr_pd(line.direction[0], line.direction[1], line.direction[2], line.direction[2]);
+  const __m256d magnitude_bits = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffff));
+  const __m256d zero = _mm256_setzero_pd();
+  const __m256d t = _mm256_set1_pd(time);
+  __m256d x = _mm256_fmadd_pd(t, direction, origin);
+  const __m256d x_magnitude = _mm256_and_pd(x, magnitude_bits);
+  __m256d slack;
+  if (instant.axis < 0) {
+    slack = _mm256_add_pd(_mm256_mul_pd(x_magnitude, _mm256_set1_pd(0x1p-52)), _mm256_set1_pd(0x1p-1073));
+  } else {
+    const __m256d d_magnitude = _mm256_and_pd(direction, magnitude_bits);
+    const __m256d moved = _mm256_mul_pd(_mm256_and_pd(t, magnitude_bits), d_magnitude);
+    slack = _mm256_add_pd(_mm256_mul_pd(_mm256_add_pd(x_magnitude, moved), _mm256_set1_pd(0x1p-51)),
+                          _mm256_mul_pd(_mm256_add_pd(d_magnitude, _mm256_set1_pd(1)), _mm256_set1_pd(0x1p-1073)));
+    const __m256d own_axis = _mm256_castsi256_pd(
+        _mm256_cmpeq_epi64(_mm256_setr_epi64x(0, 1, 2, 2), _mm256_set1_epi64x(instant.axis)));
+    x = _mm256_blendv_pd(x, _mm256_set1_pd(instant.value), own_axis);
+    slack = _mm256_blendv_pd(slack, zero, own_axis);
+  }
+  const __m256d still = _mm256_cmp_pd(direction, zero, _CMP_EQ_OQ);
+  x = _mm256_blendv_pd(x, origin, still);
+  slack = _mm256_blendv_pd(slack, zero, still);
+  const __m256d h = _mm256_set1_pd(line.h);
+  const __m256d at = _mm256_floor_pd(_mm256_add_pd(x, h));
+  const __m256d lower = _mm256_sub_pd(at, h);
+  const __m256d upper = _mm256_add_pd(lower, _mm256_set1_pd(1));
+  const __m256d clear = _mm256_and_pd(_mm256_cmp_pd(_mm256_sub_pd(x, lower), slack, _CMP_GT_OQ),
+                                      _mm256_cmp_pd(_mm256_sub_pd(upper, x), slack, _CMP_GT_OQ));
+  const __m256d exact = _mm256_cmp_pd(slack, zero, _CMP_EQ_OQ);
+  const __m256d between = _mm256_and_pd(_mm256_cmp_pd(x, lower, _CMP_GE_OQ), _mm256_cmp_pd(x, upper, _CMP_LT_OQ));
+  const __m256d in_reach = _mm256_cmp_pd(_mm256_and_pd(x, magnitude_bits), _mm256_set1_pd(0x1p40), _CMP_LT_OQ);
+  const __m256d proven = _mm256_and_pd(in_reach, _mm256_or_pd(clear, _mm256_and_pd(exact, between)));
+  if (_mm256_movemask_pd(proven) != 0xf) return false;
+  alignas(32) double voxels[4];
+  _mm256_store_pd(voxels, at);
+  for (int c = 0; c < 3; ++c) voxel.at[c] = static_cast<std::int64_t>(voxels[c]);
+  const __m256d on_face = _mm256_and_pd(exact, _mm256_cmp_pd(x, lower, _CMP_EQ_OQ));
+  voxel.on_face = static_cast<unsigned>(_mm256_movemask_pd(on_face)) & 7u;
+  return true;
+}
+#endif
+
+// The filter in vector registers where the build targets AVX2 and FMA, else the portable form.
+// (Two locations a ray at the clip and one at most descents: on a level set's first-active
+// rays the vector form saves 4.4% of a ray's instructions, callgrind.)
+inline bool locate_voxel_quickly(const Line& line, const Instant& instant, double time,
+                                 InstantVoxel& voxel) {
+#if defined(__AVX2__) && defined(__FMA__)
+  return locate_voxel_quickly_avx2(line, instant, time, voxel);
+#else
+  return locate_voxel_quickly_portable(line, instant, time, voxel);
+#endif
+}
+
+// locate_voxel axis by axis, where the filter of all three at once declined: on each, the
+// filter alone, else the exact signs. Out of line, so that the common path keeps its
+// registers.
+CELLDDA_COLD inline InstantVoxel locate_voxel_one_by_one(const Line& line, const Instant& instant,
+                                                        double time, exact::PathCounts& counts) {
   constexpr std::int64_t reach = std::int64_t{1} << 34;
   InstantVoxel voxel;
   for (int c = 0; c < 3; ++c) {
     ++counts.locations;
-    const detail::PointEstimate estimate = detail::point_estimate(line, instant, time, c);
+    const PointEstimate estimate = point_estimate(line, instant, time, c);
     const std::int64_t guess = exact::index_guess(estimate.x, line.h);
-    // The common case, as in locate(): the estimate farther than the slack from both faces of
-    // the voxel it rounds into proves that voxel, with the point strictly inside it (what the
+    // The filter, as in locate(): the estimate farther than the slack from both faces of the
+    // voxel it rounds into proves that voxel, with the point strictly inside it (what the
     // search below would find with two signs). Both faces are exact doubles.
     const double lower = static_cast<double>(guess) - line.h;
     if (estimate.x - lower > estimate.slack && (lower + 1) - estimate.x > estimate.slack) {
@@ -264,12 +358,31 @@ inline InstantVoxel locate_voxel(const Line& line, const Instant& instant,
     // floor(x + h) is the largest k with x >= k - h.
     const exact::FaceIndex found =
         exact::face_index(-reach, reach, guess, [&](std::int64_t k) {
-          return detail::point_minus(line, instant, time, c, static_cast<double>(k) - line.h, counts);
+          return point_minus(line, instant, time, c, static_cast<double>(k) - line.h, counts);
         });
     voxel.at[c] = found.index;
     if (found.on_face) voxel.on_face |= 1u << c;
   }
   return voxel;
+}
+
+}  // namespace detail
+
+/// The voxel at a finite instant (see InstantVoxel). The exact point must lie within 2^33 of
+/// the lattice's origin (any point of an int32 box does). One division estimates the instant's
+/// time for all three axes; the rounded point's voxel is proven by the filter alone on all
+/// three at once when the point is clear of every face (or exactly between them), else axis by
+/// axis, by the filter or the exact signs, with a search that the signs steer where the
+/// filter's rounding was wild (cancellation in o + t d).
+inline InstantVoxel locate_voxel(const Line& line, const Instant& instant,
+                                 exact::PathCounts& counts) {
+  const double time = detail::estimated_time(line, instant);
+  InstantVoxel voxel;
+  if (detail::locate_voxel_quickly(line, instant, time, voxel)) {
+    counts.locations += 3;
+    return voxel;
+  }
+  return detail::locate_voxel_one_by_one(line, instant, time, counts);
 }
 
 /// The voxel at a finite instant on all three axes, or the limit of its index just after or
