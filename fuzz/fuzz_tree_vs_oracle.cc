@@ -57,10 +57,13 @@ template <class T>
   std::abort();
 }
 
-// Section 9's rejections are section 2's with t0 = -inf and t1 = +inf allowed: the oracle's
-// reason for the ray with infinite ends moved to T's largest finite values, none when valid.
+// Section 9's rejections are section 2's with t0 = -inf and t1 = +inf allowed (a t0 of +inf or
+// a t1 of -inf is non-finite input, the first reason): the oracle's reason for the ray with
+// those infinite ends moved to T's largest finite values, none when valid.
 template <class T>
 celldda::RayError rejection(const Ray<T>& ray) {
+  constexpr T inf = std::numeric_limits<T>::infinity();
+  if (ray.t0 == inf || ray.t1 == -inf) return celldda::RayError::non_finite;
   bool finite = true, moving = false;
   for (int a = 0; a < 3; ++a) {
     finite = finite && std::isfinite(ray.origin[a]) && std::isfinite(ray.direction[a]);

@@ -95,13 +95,14 @@ T start() {
   });
 }
 
-// An end at or after t0: the aimed point (1), past it, t0 itself or +inf.
+// An end at or after t0: the aimed point (1), past it, t0 itself (a finite t0: an end at -inf
+// is no ray, contract section 9) or +inf.
 template <class T>
 T end_after(T t0) {
   const T end = *rc::gen::weightedOneOf<T>({
       {3, rc::gen::just(T(1))},
       {1, rc::gen::map(any_in(4, 64), [](std::int64_t k) { return static_cast<T>(k) / 4; })},
-      {1, rc::gen::just(t0)},
+      {1, rc::gen::just(std::isinf(t0) ? T(0) : t0)},
       {2, rc::gen::just(std::numeric_limits<T>::infinity())},
   });
   return std::max(end, t0);

@@ -569,22 +569,47 @@ TEST(TreeTraversalClip, CornerEntriesWhoseRoundedTimesTie) {
   EXPECT_GT(y_later, 0);
 }
 
+// The reason first_active gives for rejecting `ray` (none when it traces it, finding nothing).
+RayError rejection_of(const testing::SetTree<3>& tree, const Ray<double>& ray) {
+  RayError error = RayError::none;
+  EXPECT_FALSE(tree::first_active(tree, ray, Convention::cell, &error).has_value());
+  return error;
+}
+
 // Rejections: the reasons of validate(), with infinite t allowed.
 TEST(TreeTraversalRejects, InvalidRays) {
   testing::SetTree<3> tree({4, 2, 1});
   tree.add_voxel({0, 0, 0});
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  const auto error_of = [&](const Ray<double>& ray) {
-    RayError error = RayError::none;
-    EXPECT_FALSE(tree::first_active(tree, ray, Convention::cell, &error).has_value());
-    return error;
-  };
+  const auto error_of = [&](const Ray<double>& ray) { return rejection_of(tree, ray); };
   EXPECT_EQ(error_of({{nan, 0, 0}, {1, 0, 0}, 0, 1}), RayError::non_finite);
   EXPECT_EQ(error_of({{0, 0, 0}, {1, 0, 0}, nan, 1}), RayError::non_finite);
   EXPECT_EQ(error_of({{0, 0, 0}, {1, 0, 0}, 0, nan}), RayError::non_finite);
   EXPECT_EQ(error_of({{0, 0, 0}, {0, 0, 0}, 0, 1}), RayError::zero_direction);
   EXPECT_EQ(error_of({{0, 0, 0}, {1, 0, 0}, 2, 1}), RayError::reversed_range);
   EXPECT_EQ(error_of({{-5, 0, 0}, {1, 0, 0}, -std::numeric_limits<double>::infinity(), 0}), RayError::none);
+}
+
+// Only t0 = -inf and t1 = +inf are allowed (contract section 9): a range that starts at +inf or
+// ends at -inf names no finite part of the ray and is refused as non-finite, not walked as an
+// empty range (found by a black-box check: the point at t = +-DBL_MAX of o = (3, 3, 3),
+// d = (2^-1074, 0, 0) lies in the active voxel (3, 3, 3), yet `celldda trace --grid` printed no
+// entry for t0 = t1 = inf or t0 = t1 = -inf).
+TEST(TreeTraversalRejects, RangesThatStartAtPlusInfinityOrEndAtMinusInfinity) {
+  testing::SetTree<3> tree({4, 2, 1});
+  tree.add_voxel({3, 3, 3});
+  const double inf = std::numeric_limits<double>::infinity();
+  const auto error_of = [&](const Ray<double>& ray) { return rejection_of(tree, ray); };
+  EXPECT_EQ(error_of({{3, 3, 3}, {0x1p-1074, 0, 0}, inf, inf}), RayError::non_finite);
+  EXPECT_EQ(error_of({{3, 3, 3}, {0x1p-1074, 0, 0}, -inf, -inf}), RayError::non_finite);
+  EXPECT_EQ(error_of({{3, 3, 3}, {1, 0, 0}, inf, inf}), RayError::non_finite);
+  EXPECT_EQ(error_of({{-5, 3, 3}, {1, 0, 0}, 0, -inf}), RayError::non_finite);
+  // The finite stand-ins are walked: the point at +-DBL_MAX is in the active voxel.
+  const double largest = std::numeric_limits<double>::max();
+  RayError error = RayError::none;
+  EXPECT_TRUE(tree::first_active(tree, Ray<double>{{3, 3, 3}, {0x1p-1074, 0, 0}, largest, largest},
+                                 Convention::cell, &error).has_value());
+  EXPECT_EQ(error, RayError::none);
 }
 
 }  // namespace

@@ -158,6 +158,9 @@ if(TARGET celldda_scenes AND TARGET celldda_oracle_trees)
     "scene_unwritable|cannot write /no-such-dir/x\\.vdb|scene^--kind^fog^--size^2^-o^/no-such-dir/x.vdb"
     "scene_unwritable.nvdb|cannot write /no-such-dir/x\\.nvdb|scene^--kind^fog^--size^2^--nanovdb^-o^/no-such-dir/x.nvdb")
   tool_refusals(grid_refuses grid_scenes ${refusals})
+  tool_test(grid_wrong_infinities 1 ARGS trace --grid ${fog} --first ${grid_dir}/wrong_infinities_rays.txt
+    MATCH "^error 0 non-finite input\nerror 1 non-finite input\n$")
+  set_tests_properties(tool.grid_wrong_infinities PROPERTIES FIXTURES_REQUIRED grid_scenes)
   tool_test(scene_help 0 ARGS scene --help
     MATCH "sphere-points.*point-clusters.*fog.*near-empty.*level-set-sphere.*--nanovdb.*--seed.*--voxel-size.*--translate")
   tool_test(grid_trace_help 0 ARGS trace --help

@@ -30,8 +30,9 @@ constexpr double index_offset(Convention convention) {
 enum class Ends : std::uint8_t {
   located,  ///< finite, their voxels inside int32, and `span` filled: the flat traversal
   finite,   ///< finite; `span` untouched: a caller that locates the ends on its own lattice
-  infinite, ///< not NaN, either may be infinite; `span` untouched: a tree traversal, which
-            ///< clips the ray to the tree's bounds itself
+  infinite, ///< t0 below +inf and t1 above -inf (so neither NaN, and t0 may be -inf and t1
+            ///< +inf); `span` untouched: a tree traversal, which clips the ray to the tree's
+            ///< bounds itself
 };
 
 namespace detail {
@@ -67,7 +68,8 @@ template <class T>
 RayError validate(const Ray<T>& ray, Convention convention, VoxelSpan& span,
                   exact::PathCounts& counts, Ends ends = Ends::located) {
   static_assert(std::is_same_v<T, float> || std::is_same_v<T, double>, "T is float or double");
-  bool finite = ends == Ends::infinite ? !std::isnan(ray.t0) && !std::isnan(ray.t1)
+  constexpr T inf = std::numeric_limits<T>::infinity();
+  bool finite = ends == Ends::infinite ? inf > ray.t0 && ray.t1 > -inf
                                        : std::isfinite(ray.t0) && std::isfinite(ray.t1);
   bool moving = false;
   for (int a = 0; a < 3; ++a) {
