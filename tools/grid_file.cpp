@@ -19,14 +19,14 @@ std::string name_list(const std::vector<std::string>& names) {
   return list;
 }
 
-// Chooses `wanted` among `names` (the only one when `wanted` is empty).
-bool choose(const std::string& path, const std::vector<std::string>& names, const std::string& wanted,
-            std::string& chosen, std::string& error) {
+// Chooses `wanted` among `names` (the only one when no name is wanted).
+bool choose(const std::string& path, const std::vector<std::string>& names,
+            const std::optional<std::string>& wanted, std::string& chosen, std::string& error) {
   if (names.empty()) {
     error = path + " holds no grid";
     return false;
   }
-  if (wanted.empty()) {
+  if (!wanted) {
     if (names.size() == 1) {
       chosen = names[0];
       return true;
@@ -36,15 +36,16 @@ bool choose(const std::string& path, const std::vector<std::string>& names, cons
     return false;
   }
   for (const std::string& n : names)
-    if (n == wanted) {
+    if (n == *wanted) {
       chosen = n;
       return true;
     }
-  error = path + " holds no grid named '" + wanted + "'; its grids: " + name_list(names);
+  error = path + " holds no grid named '" + *wanted + "'; its grids: " + name_list(names);
   return false;
 }
 
-bool load_openvdb(const std::string& path, const std::string& name, LoadedGrid& grid, std::string& error) {
+bool load_openvdb(const std::string& path, const std::optional<std::string>& name, LoadedGrid& grid,
+                 std::string& error) {
   openvdb::io::File file(path);
   file.open(/*delayLoad=*/false);
   std::vector<std::string> names;
@@ -55,7 +56,8 @@ bool load_openvdb(const std::string& path, const std::string& name, LoadedGrid& 
   return true;
 }
 
-bool load_nanovdb(const std::string& path, const std::string& name, LoadedGrid& grid, std::string& error) {
+bool load_nanovdb(const std::string& path, const std::optional<std::string>& name, LoadedGrid& grid,
+                 std::string& error) {
   std::vector<std::string> names;
   for (const auto& meta : nanovdb::io::readGridMetaData(path)) names.push_back(meta.gridName);
   if (!choose(path, names, name, grid.name, error)) return false;
@@ -69,7 +71,8 @@ bool load_nanovdb(const std::string& path, const std::string& name, LoadedGrid& 
 
 }  // namespace
 
-bool load_grid(const std::string& path, const std::string& name, LoadedGrid& grid, std::string& error) {
+bool load_grid(const std::string& path, const std::optional<std::string>& name, LoadedGrid& grid,
+               std::string& error) {
   std::FILE* file = std::fopen(path.c_str(), "rb");
   if (file == nullptr) {
     error = "cannot open " + path + ": " + std::strerror(errno);

@@ -3,6 +3,7 @@
 // by their first bytes (NanoVDB's magic number), not by the file name.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include <nanovdb/util/GridHandle.h>
@@ -17,9 +18,11 @@ struct LoadedGrid {
   std::string name;  ///< the grid's name in the file
 };
 
-/// Reads the grid named `name` from `path` (any name when the file holds one grid). False,
-/// with `error` saying why, when the file is missing or unreadable, holds no grid, holds
-/// several and `name` is empty, or holds none of that name (the message lists the names).
-bool load_grid(const std::string& path, const std::string& name, LoadedGrid& grid, std::string& error);
+/// Reads the grid named `name` from `path` (without a name, the file's only grid). False, with
+/// `error` saying why, when the file is missing or unreadable, holds no grid, holds several and
+/// no name is given, or holds none of that name (the message lists the names). An empty name is
+/// a name like any other: a grid may be called "".
+bool load_grid(const std::string& path, const std::optional<std::string>& name, LoadedGrid& grid,
+               std::string& error);
 
 }  // namespace celldda::tool

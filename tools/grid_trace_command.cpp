@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -74,7 +75,7 @@ enum class Query { active, first, spans, nodes, zero_crossing };
 
 struct GridTraceOptions {
   std::string grid_path;
-  std::string grid_name;
+  std::optional<std::string> grid_name;  // none: the file's only grid
   bool world = false;
   Query query = Query::active;
   tree::Tiles tiles = tree::Tiles::expanded;

@@ -57,7 +57,7 @@ enum class HitQuery { first, all, any };
 struct HitOptions {
   std::string points_path;
   std::string grid_path;
-  std::string grid_name;
+  std::optional<std::string> grid_name;  // none: the file's only grid
   std::string radius_attribute;
   bool has_radius = false;
   double radius = 0;
@@ -142,7 +142,7 @@ int parse_arguments(int argc, char** argv, HitOptions& options) {
     if (options.has_radius == !options.radius_attribute.empty())
       return bad_arguments("--grid takes one of --radius R, --radius-attribute NAME");
     if (voxel_size_given) return bad_arguments("--voxel-size is for --points: a grid has its own map");
-  } else if (!options.grid_name.empty() || !options.radius_attribute.empty()) {
+  } else if (options.grid_name || !options.radius_attribute.empty()) {
     return bad_arguments("--grid-name and --radius-attribute are for --grid");
   }
   if (queries > 1) return bad_arguments("give one of --all, --any");

@@ -4,8 +4,8 @@
 
 namespace celldda::tool {
 
-bool load_point_data_grid(const std::string& path, const std::string& name, PointDataFile& file,
-                          std::string& error) {
+bool load_point_data_grid(const std::string& path, const std::optional<std::string>& name,
+                          PointDataFile& file, std::string& error) {
   LoadedGrid loaded;
   if (!load_grid(path, name, loaded, error)) return false;
   file.name = loaded.name;

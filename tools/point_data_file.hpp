@@ -2,6 +2,7 @@
 // a point set's refusal in words.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include <openvdb/points/PointDataGrid.h>
@@ -17,11 +18,11 @@ struct PointDataFile {
   std::string name;  ///< the grid's name in the file
 };
 
-/// Reads the PointDataGrid named `name` from `path` (any name when the file holds one grid).
+/// Reads the PointDataGrid named `name` from `path` (without a name, the file's only grid).
 /// False, with `error` saying why, when load_grid refuses (grid_file.hpp) or the grid is of
 /// another type.
-bool load_point_data_grid(const std::string& path, const std::string& name, PointDataFile& file,
-                          std::string& error);
+bool load_point_data_grid(const std::string& path, const std::optional<std::string>& name,
+                          PointDataFile& file, std::string& error);
 
 /// Why a point adapter (PointIndexSpheres, PointDataSpheres) refused its set, in words.
 template <class Spheres>

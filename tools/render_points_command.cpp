@@ -276,7 +276,7 @@ int render(const Spheres& spheres, std::uint64_t count, const std::string& scene
 }
 
 // The PointDataGrid of an OpenVDB file, drawn.
-int render_grid(const std::string& path, const std::string& name, const vdb::PointDataRadii& radii,
+int render_grid(const std::string& path, const std::optional<std::string>& name, const vdb::PointDataRadii& radii,
                 const std::string& output, int size) {
   PointDataFile file;
   std::string error;
@@ -291,7 +291,8 @@ int render_grid(const std::string& path, const std::string& name, const vdb::Poi
 }  // namespace
 
 int run_render_points(int argc, char** argv) {
-  std::string output, points_path, grid_path, grid_name, radius_attribute;
+  std::string output, points_path, grid_path, radius_attribute;
+  std::optional<std::string> grid_name;  // none: the file's only grid
   bool has_radius = false;
   double radius = 0;
   int size = 360;
@@ -350,7 +351,7 @@ int run_render_points(int argc, char** argv) {
       return refuse("--grid takes one of --radius R, --radius-attribute NAME");
     return render_grid(grid_path, grid_name, vdb::PointDataRadii{radius, radius_attribute}, output, size);
   }
-  if (!grid_name.empty() || !radius_attribute.empty())
+  if (grid_name || !radius_attribute.empty())
     return refuse("--grid-name and --radius-attribute are for --grid");
   PointFile points;
   std::string error;

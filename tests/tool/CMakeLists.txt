@@ -140,6 +140,7 @@ if(TARGET celldda_scenes AND TARGET celldda_oracle_trees)
     "wrong_grid_name.vdb|holds no grid named 'nope'. its grids: 'density'|trace^--grid^${fog}^--grid-name^nope^${rays}"
     "wrong_grid_name.nvdb|holds no grid named 'nope'. its grids: 'cluster_index', 'cluster_points'|trace^--grid^${scenes}/clusters.nvdb^--grid-name^nope^${rays}"
     "several_grids|holds 2 grids .*choose one with --grid-name|trace^--grid^${scenes}/clusters.nvdb^${rays}"
+    "empty_grid_name|holds no grid named ''. its grids: 'density'|trace^--grid^${fog}^--grid-name=^${rays}"
     "unsupported_type.vdb|cannot read .*vec4\\.vdb.*Tree_vec4s_5_4_3 is not registered|trace^--grid^${scenes}/vec4.vdb^${rays}"
     "unsupported_type.nvdb|unsupported NanoVDB grid type Vec4f|trace^--grid^${scenes}/vec4.nvdb^${rays}"
     "nonlinear_map|map \\(NonlinearFrustumMap\\) cannot be traced with --world: map is not linear|trace^--grid^${scenes}/frustum.vdb^--world^${rays}"
@@ -235,6 +236,7 @@ if(TARGET celldda_scenes AND TARGET celldda_oracle_trees AND TARGET celldda_orac
     "voxel_size|--voxel-size is for --points|hit^--grid^${sphere_grid}^--radius^1^--voxel-size^2"
     "missing_file|cannot open no-such\\.vdb|hit^--grid^no-such.vdb^--radius^1"
     "wrong_name|holds no grid named 'nope'|hit^--grid^${sphere_grid}^--grid-name^nope^--radius^1"
+    "empty_name|holds no grid named ''|hit^--grid^${sphere_grid}^--grid-name=^--radius^1"
     "huge_radius|a radius spans more than 4096 voxels|hit^--grid^${sphere_grid}^--radius^5000")
   tool_refusals(hit_grid_refuses grid_scenes ${hit_grid_refusals})
 endif()
