@@ -315,7 +315,7 @@ inline bool locate_voxel_quickly_avx2(const Line& line, const Instant& instant, 
 #endif
 
 // The filter in vector registers where the build targets AVX2 and FMA, else the portable form.
-// (Two locations a ray at the clip and one at most descents: on a level set's first-active
+// (A ray locates twice at its clip and once at most descents; on a level set's first-active
 // rays the vector form saves 4.4% of a ray's instructions, callgrind.)
 inline bool locate_voxel_quickly(const Line& line, const Instant& instant, double time,
                                  InstantVoxel& voxel) {
